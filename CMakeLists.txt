@@ -1,0 +1,41 @@
+cmake_minimum_required(VERSION 3.25)
+project(hyposcope VERSION 0.1.0 DESCRIPTION "Multi-hypothesis kinodynamic lattice planner and its debugger" LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(HYPOSCOPE_BUILD_TESTS "Build the GoogleTest suites" ON)
+option(HYPOSCOPE_BUILD_BENCH "Build the benchmarks under bench/" ON)
+
+add_compile_options(-Wall -Wextra -Wpedantic)
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(nlohmann_json 3.10 REQUIRED)
+find_package(PNG REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(ZSTD REQUIRED IMPORTED_TARGET libzstd)
+find_package(Threads REQUIRED)
+
+# The git revision and build type are recorded in benchmark and trace outputs.
+execute_process(COMMAND git rev-parse --short=12 HEAD WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
+                OUTPUT_VARIABLE HYPOSCOPE_GIT_REV OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+if(NOT HYPOSCOPE_GIT_REV)
+  set(HYPOSCOPE_GIT_REV "unknown")
+endif()
+
+add_subdirectory(core)
+add_subdirectory(cli)
+
+if(HYPOSCOPE_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  add_subdirectory(tests)
+endif()
+if(HYPOSCOPE_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()

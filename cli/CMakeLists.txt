@@ -1,0 +1,4 @@
+file(GLOB HYPOSCOPE_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+add_executable(hyposcope ${HYPOSCOPE_CLI_SOURCES})
+target_link_libraries(hyposcope PRIVATE hyposcope_core)
+set_target_properties(hyposcope PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)

@@ -1,0 +1,57 @@
+// hyposcope: the command-line front end. Every subcommand answers --help.
+#include <cstring>
+#include <iostream>
+#include <string_view>
+
+#include "commands.hpp"
+#include "hyposcope/build_info.hpp"
+
+namespace {
+
+int runVersion(const hyposcope::cli::Argv&) {
+  std::cout << hyposcope::buildInfoString() << "\n";
+  return 0;
+}
+
+struct Command {
+  std::string_view name;
+  std::string_view summary;
+  int (*run)(const hyposcope::cli::Argv&);
+};
+
+// One line per subcommand; add a command here when its cmd_*.cpp exists.
+const Command kCommands[] = {
+    {"version", "print the version and git revision", runVersion},
+};
+
+void printHelp(std::ostream& os) {
+  os << "hyposcope - multi-hypothesis kinodynamic lattice planning across inconsistent maps\n\n"
+        "Usage: hyposcope <command> [options]\n\nCommands:\n";
+  for (const auto& c : kCommands) os << "  " << c.name << std::string(10 - c.name.size(), ' ') << c.summary << "\n";
+  os << "\nRun 'hyposcope <command> --help' for a command's options.\n";
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  if (argc < 2) {
+    printHelp(std::cerr);
+    return 2;
+  }
+  const std::string_view cmd = argv[1];
+  if (cmd == "--help" || cmd == "-h" || cmd == "help") {
+    printHelp(std::cout);
+    return 0;
+  }
+  if (cmd == "--version") {
+    std::cout << hyposcope::buildInfoString() << "\n";
+    return 0;
+  }
+  hyposcope::cli::Argv rest(argv + 2, argv + argc);
+  for (const auto& c : kCommands) {
+    if (c.name == cmd) return c.run(rest);
+  }
+  std::cerr << "hyposcope: unknown command '" << cmd << "'\n";
+  printHelp(std::cerr);
+  return 2;
+}

@@ -1,0 +1,12 @@
+# hyposcope_core: the planner, the trace and everything a picture is computed from.
+# It must never include GL, GLFW, EGL, ImGui or HTTP headers (checked by the core_purity test).
+file(GLOB_RECURSE HYPOSCOPE_CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
+add_library(hyposcope_core STATIC ${HYPOSCOPE_CORE_SOURCES})
+target_include_directories(hyposcope_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
+                                          PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_link_libraries(hyposcope_core PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json
+                                     PRIVATE PNG::PNG PkgConfig::ZSTD Threads::Threads)
+target_compile_definitions(hyposcope_core PRIVATE
+  HYPOSCOPE_VERSION="${PROJECT_VERSION}"
+  HYPOSCOPE_GIT_REV="${HYPOSCOPE_GIT_REV}"
+  HYPOSCOPE_BUILD_TYPE="${CMAKE_BUILD_TYPE}")

@@ -1,0 +1,30 @@
+include(GoogleTest)
+
+# One test executable per source file, so one suite's failure to build or run stays its own.
+function(hyposcope_add_test_dir dir)
+  file(GLOB test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/test_*.cpp)
+  foreach(src ${test_sources})
+    get_filename_component(name ${src} NAME_WE)
+    set(target ${dir}_${name})
+    add_executable(${target} ${src})
+    target_link_libraries(${target} PRIVATE hyposcope_core GTest::gtest GTest::gtest_main Threads::Threads)
+    target_include_directories(${target} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+    target_compile_definitions(${target} PRIVATE
+      HYPOSCOPE_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
+      HYPOSCOPE_BINARY_DIR="${CMAKE_BINARY_DIR}"
+      HYPOSCOPE_CLI="$<TARGET_FILE:hyposcope>")
+    add_dependencies(${target} hyposcope)
+    set_target_properties(${target} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
+    gtest_discover_tests(${target} DISCOVERY_TIMEOUT 120 PROPERTIES TIMEOUT 600)
+  endforeach()
+endfunction()
+
+hyposcope_add_test_dir(core)
+
+# core/ stays pure: no GL, GLFW, EGL, ImGui or HTTP header may be included under core/.
+add_test(NAME core_purity
+         COMMAND ${CMAKE_COMMAND} -DSCAN_DIR=${CMAKE_SOURCE_DIR}/core -P ${CMAKE_SOURCE_DIR}/cmake/CheckCorePurity.cmake)
+# The check itself must be able to fail: run it on a fixture that includes a forbidden header.
+add_test(NAME core_purity_detects_violation
+         COMMAND ${CMAKE_COMMAND} -DSCAN_DIR=${CMAKE_CURRENT_SOURCE_DIR}/data/purity_violation -P ${CMAKE_SOURCE_DIR}/cmake/CheckCorePurity.cmake)
+set_tests_properties(core_purity_detects_violation PROPERTIES WILL_FAIL TRUE)
