@@ -8,7 +8,8 @@ function(hyposcope_add_test_dir dir)
     set(target ${dir}_${name})
     add_executable(${target} ${src})
     target_link_libraries(${target} PRIVATE hyposcope_core GTest::gtest GTest::gtest_main Threads::Threads)
-    target_include_directories(${target} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+    # Tests may include core/src internals (the search engine pieces) to check them directly.
+    target_include_directories(${target} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_SOURCE_DIR}/core/src)
     target_compile_definitions(${target} PRIVATE
       HYPOSCOPE_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
       HYPOSCOPE_BINARY_DIR="${CMAKE_BINARY_DIR}"

@@ -1,0 +1,104 @@
+// The main search: ARA* (Likhachev et al. 2003) over the multi-world-hypothesis lattice, with the
+// five modes of the paper as the only differences:
+//   SH    edges valid in the primary map                 (KEASL)
+//   VEH   edges valid in every map                       (Algorithm VEH)
+//   PEH   edges valid in any map; reroute per edge        (Algorithm PEH)
+//   GEH   edges valid in any map; reroute at the goal     (Algorithm GEH)
+//   GEGRH GEH plus graph revision                         (Algorithms Graph Revision, GEGRH)
+// docs/algorithms.md maps the paper's pseudocode line by line onto this file and goal_eval.cpp.
+#pragma once
+
+#include <chrono>
+#include <unordered_map>
+#include <vector>
+
+#include "emitter.hpp"
+#include "hyposcope/planner.hpp"
+#include "hyposcope/search_space.hpp"
+#include "node.hpp"
+#include "open_list.hpp"
+#include "rerouter.hpp"
+
+namespace hyposcope::search {
+
+class Engine {
+ public:
+  Engine(SearchSpace& space, Mode mode, const PlannerParams& params, const StopCondition& stop,
+         Emitter& emitter, std::chrono::steady_clock::time_point t0);
+
+  SolveResult run();
+
+  // For tests and the trace cross-check: the graph after run().
+  [[nodiscard]] const std::vector<Node>& nodes() const { return nodes_; }
+  [[nodiscard]] std::vector<NodeId> openOrdered() const { return open_.ordered(); }
+
+ private:
+  // ARA* pieces.
+  bool improvePath();  // false when stopped by the deadline/budget/cancel
+  void expand(NodeId n);
+  void updateCost(NodeId from, const EdgeEval& e, NodeId to, const std::array<double, kMaxHypotheses>& gh,
+                  double g);
+  void insertOpen(NodeId n);
+  [[nodiscard]] OpenKey key(const Node& n) const { return {n.g + epsilon_ * n.h, n.h}; }
+  NodeId nodeFor(const LatticeState& s);
+  bool timeUp();
+
+  // Mode rules.
+  [[nodiscard]] bool multiHypothesis() const { return mode_ == Mode::PEH || mode_ == Mode::GEH || mode_ == Mode::GEGRH; }
+  [[nodiscard]] bool edgeAllowed(const EdgeEval& e) const;
+  // Per-hypothesis g of `to` reached from `from` along e (no reroutes): GEH/GEGRH and the base of PEH.
+  [[nodiscard]] std::array<double, kMaxHypotheses> plainCosts(const Node& from, const EdgeEval& e) const;
+  [[nodiscard]] double meanCost(const std::array<double, kMaxHypotheses>& gh) const;
+
+  // Goal handling (goal_eval.cpp).
+  // Returns true when n is a solution for the current epsilon.
+  bool onGoalPopped(NodeId n);
+  void evaluateGoal(NodeId n);
+  void reviseGraph(NodeId goal, NodeId divergence);
+  void acceptSolution(NodeId n);
+  [[nodiscard]] std::vector<NodeId> pathTo(NodeId n) const;
+  void primaryTrajectoryOf(const std::vector<NodeId>& path, GoalRecord& record) const;
+  // PEH: the primary-hypothesis history of node n (hParent chain, with reroute segments).
+  void historyOf(std::size_t h, NodeId n, GoalRecord& record) const;
+  RerouteResult reroute(std::size_t h, NodeId fromNode, const LatticeState& from,
+                        std::optional<LatticeState> target, NodeId targetNode);
+
+  // PEH (peh.cpp): per-hypothesis costs of `to` along e with reroutes where e is invalid.
+  std::array<double, kMaxHypotheses> perEdgeCosts(NodeId from, const EdgeEval& e, NodeId to,
+                                                  Node& scratch);
+
+  SearchSpace& space_;
+  Mode mode_;
+  PlannerParams params_;
+  const StopCondition& stop_;
+  Emitter& emitter_;
+  std::chrono::steady_clock::time_point t0_;
+  std::size_t hyps_ = 1;
+  FreeSpace freeSpace_ = FreeSpace::Primary;
+  Rerouter rerouter_;
+
+  std::vector<Node> nodes_;
+  std::unordered_map<LatticeState, NodeId, LatticeStateHash> index_;
+  std::vector<std::vector<NodeId>> children_;  // may hold stale entries; filtered by parent
+  OpenList open_;
+  std::vector<NodeId> incons_;
+  std::vector<GoalRecord> goalRecords_;
+  std::vector<RerouteResult> segments_;  // PEH reroute segments, referenced by Node::hSegment
+  std::unordered_map<std::uint64_t, std::int32_t> segmentCache_;  // (h, from, target) -> segment
+  std::vector<EdgeEval> successors_;
+  Node pehScratch_;
+
+  double epsilon_ = 1.0;
+  std::uint32_t iteration_ = 0;
+  bool stopped_ = false;
+  FinishReason stopReason_ = FinishReason::TimeLimit;
+  SolveStats stats_;
+
+  // Best solution so far.
+  bool haveSolution_ = false;
+  double bestCost_ = kInf;
+  double bestEpsilon_ = 0.0;
+  GoalRecord best_;
+};
+
+}  // namespace hyposcope::search
