@@ -1,0 +1,15 @@
+// Opens the trace sink `hyposcope plan --trace FILE` writes to.
+#pragma once
+
+#include <memory>
+#include <string>
+
+#include "hyposcope/problem.hpp"
+#include "hyposcope/trace_sink.hpp"
+
+namespace hyposcope::cli {
+
+// FILE ending in .jsonl: one JSON object per event; anything else: a binary trace file.
+[[nodiscard]] Result<std::unique_ptr<TraceSink>> openTraceOutput(const std::string& file, const Problem& problem);
+
+}  // namespace hyposcope::cli
