@@ -4,6 +4,7 @@
 // (vehicle, lattice) and owned by the planner that built it: no static tables.
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <span>
 #include <vector>
@@ -19,6 +20,10 @@ namespace hyposcope {
 [[nodiscard]] double headingAngle(int heading);
 // The heading index nearest to an angle in radians.
 [[nodiscard]] int nearestHeading(double angle);
+// The lattice vector (dx, dy) of a heading, e.g. heading 1 -> (2, 1). Heading indices wrap mod 16.
+[[nodiscard]] std::array<int, 2> headingVector(int heading);
+// Longest distance between consecutive samples of a generated primitive.
+inline constexpr double kMaxSampleSpacing = 0.1;  // m
 
 struct PrimitiveSample {
   double x = 0.0;          // m, relative to the start position

@@ -16,6 +16,7 @@
 
 #include "hyposcope/control_set.hpp"
 #include "hyposcope/events.hpp"
+#include "hyposcope/planning_grid.hpp"
 #include "hyposcope/problem.hpp"
 
 namespace hyposcope {
@@ -27,12 +28,17 @@ struct EdgeEval {
   LatticeState to;
   std::uint16_t primitive = 0;
   std::uint32_t validityMask = 0;  // bit h: the swath is collision-free in hypothesis h
+  // bit h: collision-free AND kinodynamically feasible in h (duration[h] finite). An edge is usable
+  // in hypothesis h exactly when this bit is set; validityMask alone ignores the speed limits.
+  std::uint32_t feasibleMask = 0;
   // Traversal time in seconds in each hypothesis (terrain differs per map); kInfiniteCost where
   // the edge collides there or its speed change is infeasible there.
   std::array<double, kMaxHypotheses> duration{};
-  // OutsideMap or Kinodynamic when the edge is unusable in every hypothesis, else Kept
-  // (the search mode decides validity from validityMask).
+  // OutsideMap when the swath leaves the planning grid; Kinodynamic when the speed change is
+  // infeasible even on free terrain, or in every collision-free hypothesis; else Kept (the search
+  // mode decides validity from validityMask / feasibleMask).
   EdgeVerdict verdict = EdgeVerdict::Kept;
+  [[nodiscard]] bool usableIn(std::size_t h) const { return ((feasibleMask >> h) & 1u) != 0; }
 };
 
 // Which hypotheses' free space the 2D heuristic may pass through.
@@ -53,6 +59,8 @@ class SearchSpace {
   [[nodiscard]] const ControlSet& controlSet() const;
   [[nodiscard]] const LatticeParams& lattice() const;
   [[nodiscard]] const VehicleParams& vehicle() const;
+  // The planning grid's geometry (resolution, extent, the cell of lattice (0, 0)).
+  [[nodiscard]] const GridFrame& gridFrame() const;
 
   // The start snapped to the lattice: position exact, heading and speed to the nearest level.
   [[nodiscard]] LatticeState startState() const;
@@ -63,12 +71,19 @@ class SearchSpace {
   [[nodiscard]] bool isGoal(const LatticeState& s) const;
 
   // Builds the heuristic table for a free-space choice (a 2D Dijkstra from the goal region); call
-  // before heuristic() with that choice. Also limits reroutes within one hypothesis: heuristic(s, h).
+  // before heuristic() with that choice. Preparing the same choice again is free.
   void prepareHeuristic(FreeSpace freeSpace);
   // Admissible lower bound on the traversal time from s to the goal region (docs/algorithms.md).
+  // Without a prepared table it is the straight-line bound. +infinity when the goal cannot be
+  // reached through that free space at all (so no path exists).
   [[nodiscard]] double heuristic(const LatticeState& s, FreeSpace freeSpace) const;
+  // The same within one hypothesis (free = collision-free in h), for reroutes inside h.
+  void prepareHeuristicFor(std::size_t hypothesis);
+  [[nodiscard]] double heuristicIn(const LatticeState& s, std::size_t hypothesis) const;
 
-  // Every edge out of s: one per primitive from s.heading and reachable end speed.
+  // Every edge out of s: one per primitive from s.heading and per end speed index (all of them,
+  // including unusable ones with their verdict). Replaces the contents of out; allocates nothing
+  // once out has capacity.
   void successors(const LatticeState& s, std::vector<EdgeEval>& out) const;
   // The single edge from s along primitive id to end speed index (used by reroutes and revision).
   [[nodiscard]] EdgeEval evaluate(const LatticeState& s, std::uint16_t primitive, std::uint8_t endSpeed) const;
@@ -76,7 +91,8 @@ class SearchSpace {
   // World pose and speed of a lattice state.
   [[nodiscard]] Pose2 pose(const LatticeState& s) const;
   [[nodiscard]] double speed(const LatticeState& s) const;
-  // Dense poses along an edge with the speed profile used for its time in hypothesis h.
+  // Dense poses along an edge with the speed profile used for its time in hypothesis h (one per
+  // primitive sample; replaces out). Speeds are meaningful only where the edge is feasible in h.
   void edgeTrajectory(const LatticeState& from, std::uint16_t primitive, std::uint8_t endSpeed,
                       std::size_t hypothesis, std::vector<TrajectoryPose>& out) const;
 
