@@ -2,8 +2,11 @@
 
 #include <chrono>
 #include <cmath>
+#include <functional>
 #include <numbers>
+#include <queue>
 #include <thread>
+#include <unordered_map>
 
 #include "hyposcope/search_space.hpp"
 #include "search_space_fixtures.hpp"
@@ -269,6 +272,125 @@ TEST(SearchSpace, TrajectoryFollowsThePrimitiveWithItsProfile) {
     EXPECT_LE(dv2, 2.0 * 1.0 * ds + 1e-4);
     EXPECT_GE(dv2, -2.0 * 2.0 * ds - 1e-4);
   }
+}
+
+// Exact cost-to-go over the explicit lattice graph (every state reachable from the start), by a
+// reverse Dijkstra from the goal states. An edge counts when usable(e) and costs cost(e).
+struct CostToGo {
+  std::vector<LatticeState> states;
+  std::vector<double> cost;
+};
+CostToGo bruteForceCostToGo(const SearchSpace& ss, const std::function<bool(const EdgeEval&)>& usable,
+                            const std::function<double(const EdgeEval&)>& cost) {
+  CostToGo r;
+  std::unordered_map<std::uint64_t, std::size_t> index;
+  std::vector<std::vector<std::pair<std::size_t, double>>> reverse;  // to -> (from, cost)
+  auto intern = [&](const LatticeState& s) {
+    auto [it, inserted] = index.try_emplace(packState(s), r.states.size());
+    if (inserted) {
+      r.states.push_back(s);
+      reverse.emplace_back();
+    }
+    return it->second;
+  };
+  intern(ss.startState());
+  std::vector<EdgeEval> out;
+  for (std::size_t i = 0; i < r.states.size(); ++i) {
+    const LatticeState s = r.states[i];
+    if (ss.isGoal(s)) continue;  // the search stops at the goal
+    ss.successors(s, out);
+    for (const auto& e : out) {
+      if (e.verdict != EdgeVerdict::Kept || !usable(e)) continue;
+      const std::size_t j = intern(e.to);
+      reverse[j].push_back({i, cost(e)});
+    }
+  }
+  r.cost.assign(r.states.size(), kInfiniteCost);
+  using Item = std::pair<double, std::size_t>;
+  std::priority_queue<Item, std::vector<Item>, std::greater<>> open;
+  for (std::size_t i = 0; i < r.states.size(); ++i) {
+    if (ss.isGoal(r.states[i])) {
+      r.cost[i] = 0.0;
+      open.push({0.0, i});
+    }
+  }
+  while (!open.empty()) {
+    const auto [c, i] = open.top();
+    open.pop();
+    if (c > r.cost[i]) continue;
+    for (const auto& [from, w] : reverse[i]) {
+      if (c + w < r.cost[from]) {
+        r.cost[from] = c + w;
+        open.push({c + w, from});
+      }
+    }
+  }
+  return r;
+}
+
+// A wall at x = 9..10 m between start and goal: hypothesis 0 leaves a gap at the top (y > 13 m),
+// hypothesis 1 at the bottom (y < 3 m).
+Problem wallProblem() {
+  CostMap h0 = freeMap(80, 64, 0.25);
+  CostMap h1 = freeMap(80, 64, 0.25);
+  blockRect(h0, 9.0, 0.0, 10.0, 13.0);
+  blockRect(h1, 9.0, 3.0, 10.0, 16.0);
+  Problem p = makeProblem({h0, h1}, {7.0, 8.0, std::numbers::pi / 2, 1.0}, goalAt(12.0, 8.0, 1.0));
+  return p;
+}
+
+void expectAdmissible(const SearchSpace& ss, const CostToGo& truth, const std::function<double(const LatticeState&)>& h,
+                      const char* what) {
+  std::size_t finite = 0;
+  for (std::size_t i = 0; i < truth.states.size(); ++i) {
+    if (truth.cost[i] == kInfiniteCost) continue;
+    ++finite;
+    EXPECT_LE(h(truth.states[i]), truth.cost[i] + 1e-9)
+        << what << " at (" << truth.states[i].x << "," << truth.states[i].y << ")";
+  }
+  EXPECT_GT(finite, 100u) << what;
+  (void)ss;
+}
+
+TEST(SearchSpace, HeuristicIsAdmissibleAgainstBruteForceOptimalCosts) {
+  auto ss = SearchSpace::build(wallProblem()).value();
+  ss.prepareHeuristic(FreeSpace::Primary);
+  ss.prepareHeuristic(FreeSpace::Any);
+  ss.prepareHeuristic(FreeSpace::Every);
+  ss.prepareHeuristicFor(1);
+  auto minUsable = [](const EdgeEval& e) {
+    double c = kInfiniteCost;
+    for (std::size_t h = 0; h < 2; ++h) {
+      if (e.usableIn(h)) c = std::min(c, e.duration[h]);
+    }
+    return c;
+  };
+  const CostToGo primary = bruteForceCostToGo(
+      ss, [](const EdgeEval& e) { return e.usableIn(0); }, [](const EdgeEval& e) { return e.duration[0]; });
+  expectAdmissible(ss, primary, [&](const LatticeState& s) { return ss.heuristic(s, FreeSpace::Primary); }, "primary");
+  const CostToGo inH1 = bruteForceCostToGo(
+      ss, [](const EdgeEval& e) { return e.usableIn(1); }, [](const EdgeEval& e) { return e.duration[1]; });
+  expectAdmissible(ss, inH1, [&](const LatticeState& s) { return ss.heuristicIn(s, 1); }, "hypothesis 1");
+  const CostToGo any = bruteForceCostToGo(ss, [](const EdgeEval& e) { return e.feasibleMask != 0; }, minUsable);
+  expectAdmissible(ss, any, [&](const LatticeState& s) { return ss.heuristic(s, FreeSpace::Any); }, "any");
+  // Every: the walls together close the corridor to the vehicle (only the planning grid's unknown
+  // border rows, traversable under the default Costly policy, stay open to the 2D search), and
+  // Every's free set is the smallest of the three.
+  EXPECT_GE(ss.heuristic(ss.startState(), FreeSpace::Every), ss.heuristic(ss.startState(), FreeSpace::Primary));
+  const CostToGo every = bruteForceCostToGo(
+      ss, [](const EdgeEval& e) { return e.feasibleMask == 0b11u; }, minUsable);
+  EXPECT_EQ(every.cost[0], kInfiniteCost);
+  const std::size_t start = 0;
+  EXPECT_EQ(primary.states[start], ss.startState());
+  // The wall makes the 2D search matter: the heuristic at the start beats the straight line bound.
+  const double straight = (5.0 - 1.0) / ss.vehicle().maxSpeed;
+  EXPECT_GT(ss.heuristic(ss.startState(), FreeSpace::Primary), straight + 0.5);
+  EXPECT_LT(primary.cost[start], kInfiniteCost);
+  EXPECT_LE(ss.heuristic(ss.startState(), FreeSpace::Primary), primary.cost[start]);
+  EXPECT_LE(ss.heuristic(ss.startState(), FreeSpace::Any), ss.heuristic(ss.startState(), FreeSpace::Primary));
+  // Without a prepared table: the straight-line bound.
+  auto fresh = SearchSpace::build(wallProblem()).value();
+  EXPECT_NEAR(fresh.heuristic(fresh.startState(), FreeSpace::Primary), straight, 1e-12);
 }
 
 TEST(SearchSpace, TwoSearchSpacesBuiltConcurrentlyAgree) {
