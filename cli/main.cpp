@@ -21,7 +21,10 @@ struct Command {
 
 // One line per subcommand; add a command here when its cmd_*.cpp exists.
 const Command kCommands[] = {
+    {"plan", "plan one problem in a search mode and print the result", hyposcope::cli::runPlan},
+    {"gen", "generate datasets of inconsistent map histories (gen demo)", hyposcope::cli::runGen},
     {"version", "print the version and git revision", runVersion},
+    {"map", "inspect map files (map info FILE)", hyposcope::cli::runMap},
 };
 
 void printHelp(std::ostream& os) {

@@ -1,4 +1,5 @@
 // Drives through generated fields and writes the planning problems of each cycle as a dataset.
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <iomanip>

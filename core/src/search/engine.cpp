@@ -9,13 +9,8 @@ namespace hyposcope::search {
 
 namespace {
 
-std::uint32_t usableMask(const EdgeEval& e, std::size_t hyps) {
-  std::uint32_t m = 0;
-  for (std::size_t h = 0; h < hyps; ++h) {
-    if (((e.validityMask >> h) & 1u) && std::isfinite(e.duration[h])) m |= 1u << h;
-  }
-  return m;
-}
+// Bit h: collision-free and kinodynamically feasible in hypothesis h.
+std::uint32_t usableMask(const EdgeEval& e, std::size_t hyps) { return e.feasibleMask & ((1u << hyps) - 1u); }
 
 }  // namespace
 
@@ -160,6 +155,10 @@ void Engine::expand(NodeId n) {
       drop(EdgeVerdict::TargetInvalid, m);
       continue;
     }
+    if (!std::isfinite(nodes_[m].h)) {  // the goal is unreachable from n' through this free space
+      drop(EdgeVerdict::NotImproving, m);
+      continue;
+    }
     // UpdateCost(n, n'):
     std::array<double, kMaxHypotheses> gh{};
     Node& scratch = pehScratch_;
@@ -213,6 +212,9 @@ bool Engine::improvePath() {
 SolveResult Engine::run() {
   SolveResult result;
   space_.prepareHeuristic(freeSpace_);
+  if (multiHypothesis()) {
+    for (std::size_t h = 0; h < hyps_; ++h) space_.prepareHeuristicFor(h);  // for goal reroutes in h
+  }
   const LatticeState startState = space_.startState();
   const NodeId start = nodeFor(startState);
   Node& s = nodes_[start];

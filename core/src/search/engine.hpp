@@ -16,6 +16,7 @@
 #include "hyposcope/planner.hpp"
 #include "hyposcope/search_space.hpp"
 #include "node.hpp"
+#include "trajectory.hpp"
 #include "open_list.hpp"
 #include "rerouter.hpp"
 

@@ -25,7 +25,7 @@ void Engine::primaryTrajectoryOf(const std::vector<NodeId>& path, GoalRecord& re
   for (std::size_t i = 0; i < path.size(); ++i) {
     record.primaryStates.push_back(nodes_[path[i]].state);
     if (i > 0) {
-      space_.edgeTrajectory(nodes_[path[i - 1]].state, nodes_[path[i]].primitive, nodes_[path[i]].state.speed, 0,
+      appendEdgeTrajectory(space_, nodes_[path[i - 1]].state, nodes_[path[i]].primitive, nodes_[path[i]].state.speed, 0,
                             record.primaryTrajectory);
     }
   }

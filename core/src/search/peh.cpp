@@ -78,7 +78,7 @@ void Engine::historyOf(std::size_t h, NodeId n, GoalRecord& record) const {
   record.primaryStates.push_back(nodes_[first].state);
   for (auto it = steps.rbegin(); it != steps.rend(); ++it) {
     if (it->segment < 0) {
-      space_.edgeTrajectory(nodes_[it->parent].state, nodes_[it->node].primitive, nodes_[it->node].state.speed, h,
+      appendEdgeTrajectory(space_, nodes_[it->parent].state, nodes_[it->node].primitive, nodes_[it->node].state.speed, h,
                             record.primaryTrajectory);
       record.primaryStates.push_back(nodes_[it->node].state);
     } else {

@@ -43,7 +43,7 @@ RerouteResult Rerouter::run(const RerouteRequest& req) {
       const Pose2 b = space_.pose(*req.target);
       return std::hypot(a.x - b.x, a.y - b.y) / vmax;
     }
-    return space_.heuristic(s, FreeSpace::Any);
+    return space_.heuristicIn(s, h);
   };
   auto reached = [&](const LatticeState& s) { return req.target ? s == *req.target : space_.isGoal(s); };
 
@@ -70,6 +70,7 @@ RerouteResult Rerouter::run(const RerouteRequest& req) {
     }
     const NodeId n = open.pop();
     SubNode& sn = nodes[n];
+    if (!std::isfinite(sn.h)) break;  // only dead ends left
     sn.closed = true;
     if (reached(sn.state)) {
       found = n;
@@ -116,7 +117,7 @@ RerouteResult Rerouter::run(const RerouteRequest& req) {
     std::reverse(result.states.begin(), result.states.end());
     std::reverse(result.primitives.begin(), result.primitives.end());
     for (std::size_t i = 1; i < result.states.size(); ++i) {
-      space_.edgeTrajectory(result.states[i - 1], result.primitives[i], result.states[i].speed, h,
+      appendEdgeTrajectory(space_, result.states[i - 1], result.primitives[i], result.states[i].speed, h,
                             result.trajectory);
     }
   }

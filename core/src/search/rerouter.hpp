@@ -11,6 +11,7 @@
 #include "hyposcope/planner.hpp"
 #include "hyposcope/search_space.hpp"
 #include "node.hpp"
+#include "trajectory.hpp"
 
 namespace hyposcope::search {
 
