@@ -1,6 +1,8 @@
 #include "hyposcope/heuristic.hpp"
 
 #include <algorithm>
+#include <array>
+#include <cstddef>
 #include <cmath>
 
 namespace hyposcope {
@@ -25,25 +27,27 @@ std::vector<std::uint32_t> goalStepDistances(const GridFrame& frame, const std::
       queue.push_back(static_cast<std::uint32_t>(i));
     }
   }
-  // Breadth-first over the 8 neighbours: every step costs 1.
+  // Breadth-first over the 8 neighbours: every step costs 1. Interior cells use linear offsets.
   const int w = frame.width;
   const int h = frame.height;
+  const std::array<std::ptrdiff_t, 8> offsets{-w - 1, -w, -w + 1, -1, 1, w - 1, w, w + 1};
+  const std::array<std::array<int, 2>, 8> steps{{{-1, -1}, {0, -1}, {1, -1}, {-1, 0}, {1, 0}, {-1, 1}, {0, 1}, {1, 1}}};
   for (std::size_t head = 0; head < queue.size(); ++head) {
     const std::uint32_t i = queue[head];
     const int cx = static_cast<int>(i % static_cast<std::uint32_t>(w));
     const int cy = static_cast<int>(i / static_cast<std::uint32_t>(w));
     const std::uint32_t next = dist[i] + 1;
-    for (int dy = -1; dy <= 1; ++dy) {
-      const int ny = cy + dy;
-      if (ny < 0 || ny >= h) continue;
-      for (int dx = -1; dx <= 1; ++dx) {
-        const int nx = cx + dx;
-        if (nx < 0 || nx >= w || (dx == 0 && dy == 0)) continue;
-        const std::size_t j = frame.index(nx, ny);
-        if (free[j] == 0 || dist[j] != kUnreachableSteps) continue;
-        dist[j] = next;
-        queue.push_back(static_cast<std::uint32_t>(j));
+    const bool interior = cx > 0 && cy > 0 && cx < w - 1 && cy < h - 1;
+    for (std::size_t k = 0; k < 8; ++k) {
+      if (!interior) {
+        const int nx = cx + steps[k][0];
+        const int ny = cy + steps[k][1];
+        if (nx < 0 || ny < 0 || nx >= w || ny >= h) continue;
       }
+      const auto j = static_cast<std::size_t>(static_cast<std::ptrdiff_t>(i) + offsets[k]);
+      if (free[j] == 0 || dist[j] != kUnreachableSteps) continue;
+      dist[j] = next;
+      queue.push_back(static_cast<std::uint32_t>(j));
     }
   }
   return dist;

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <utility>
 
 #include "hyposcope/heuristic.hpp"
 #include "search_space_impl.hpp"
@@ -28,6 +29,36 @@ std::uint8_t nearestLevel(const std::vector<double>& levels, double v) {
   return static_cast<std::uint8_t>(best);
 }
 
+// Swaths of headings 0..3 are rasterised; the others are their rotations by 90, 180, 270 degrees
+// when the control set has the rotated primitive (always, for ControlSet::build), which saves
+// three quarters of the rasterisation.
+std::vector<Swath> computeSwaths(const ControlSet& controls, const VehicleParams& vehicle, double resolution) {
+  std::vector<Swath> swaths(controls.size());
+  std::vector<bool> done(controls.size(), false);
+  for (const Primitive& p : controls.all()) {
+    if (p.startHeading >= 4) continue;
+    swaths[p.id] = computeSwath(p, vehicle, resolution);
+    done[p.id] = true;
+  }
+  for (const Primitive& p : controls.all()) {
+    if (done[p.id]) continue;
+    const int quarters = p.startHeading / 4;
+    for (const std::uint16_t qid : controls.idsFrom(p.startHeading % 4)) {
+      const Primitive& q = controls.at(qid);
+      std::int32_t dx = q.dx, dy = q.dy;
+      for (int i = 0; i < quarters; ++i) dx = -std::exchange(dy, dx);
+      const bool same = dx == p.dx && dy == p.dy && (q.endHeading + 4 * quarters) % kNumHeadings == p.endHeading &&
+                        q.samples.size() == p.samples.size() && std::abs(q.length - p.length) < 1e-9;
+      if (!same) continue;
+      swaths[p.id] = rotateSwath(swaths[qid], quarters);
+      done[p.id] = true;
+      break;
+    }
+    if (!done[p.id]) swaths[p.id] = computeSwath(p, vehicle, resolution);
+  }
+  return swaths;
+}
+
 }  // namespace
 
 std::optional<std::size_t> SearchSpaceState::cellOf(const LatticeState& s) const {
@@ -38,17 +69,16 @@ std::optional<std::size_t> SearchSpaceState::cellOf(const LatticeState& s) const
 }
 
 std::vector<std::uint8_t> SearchSpaceState::freeMask(FreeSpace fs) const {
-  std::vector<std::uint8_t> mask(frame.cellCount(), 0);
-  for (std::size_t i = 0; i < mask.size(); ++i) {
-    std::size_t freeCount = 0;
-    for (const auto& layer : effective) freeCount += layer[i] != kBlockedCost ? 1 : 0;
-    switch (fs) {
-      case FreeSpace::Primary: mask[i] = effective[0][i] != kBlockedCost; break;
-      case FreeSpace::Every: mask[i] = freeCount == effective.size(); break;
-      case FreeSpace::Any: mask[i] = freeCount > 0; break;
-    }
+  // Count, per cell, the hypotheses in which it is free; then threshold.
+  std::vector<std::uint8_t> count(frame.cellCount(), 0);
+  const std::size_t layers = fs == FreeSpace::Primary ? 1 : effective.size();
+  for (std::size_t h = 0; h < layers; ++h) {
+    const std::uint8_t* layer = effective[h].data();
+    for (std::size_t i = 0; i < count.size(); ++i) count[i] += layer[i] != kBlockedCost ? 1 : 0;
   }
-  return mask;
+  const std::uint8_t need = fs == FreeSpace::Any ? 1 : static_cast<std::uint8_t>(layers);
+  for (auto& c : count) c = c >= need ? 1 : 0;
+  return count;
 }
 
 double SearchSpaceState::heuristicFromSteps(const LatticeState& s, const std::vector<std::uint32_t>& steps) const {
@@ -104,11 +134,11 @@ Result<SearchSpace> SearchSpace::build(const Problem& problem) {
 
   const int width = m.frame.width;
   m.swathTable.resolution = m.frame.resolution;
-  m.swathTable.swaths.reserve(m.controls.size());
+  m.swathTable.swaths = computeSwaths(m.controls, m.vehicle, m.frame.resolution);
   m.primitives.reserve(m.controls.size());
   const std::size_t levels = m.levels();
   for (const Primitive& p : m.controls.all()) {
-    Swath w = computeSwath(p, m.vehicle, m.frame.resolution);
+    const Swath& w = m.swathTable.swaths[p.id];
     PrimitiveData d;
     d.cells = linearOffsets(w.cells, width);
     d.centres = linearOffsets(w.centres, width);
@@ -125,7 +155,6 @@ Result<SearchSpace> SearchSpace::build(const Problem& problem) {
       }
     }
     m.primitives.push_back(std::move(d));
-    m.swathTable.swaths.push_back(std::move(w));
   }
   for (int h = 0; h < kNumHeadings; ++h) {
     const Swath f = computeFootprint(headingAngle(h), m.vehicle, m.frame.resolution);

@@ -100,6 +100,19 @@ Swath computeSwath(const Primitive& primitive, const VehicleParams& vehicle, dou
   return w;
 }
 
+Swath rotateSwath(const Swath& swath, int quarterTurns) {
+  Swath w = swath;
+  const int q = ((quarterTurns % 4) + 4) % 4;
+  auto rot = [q](CellOffset c) {
+    for (int i = 0; i < q; ++i) c = {-c.dy, c.dx};
+    return c;
+  };
+  for (auto& c : w.cells) c = rot(c);
+  for (auto& c : w.centres) c = rot(c);
+  finish(w);
+  return w;
+}
+
 Swath computeFootprint(double heading, const VehicleParams& vehicle, double resolution) {
   Swath w;
   appendFootprintCells(0.0, 0.0, heading, vehicle.length, vehicle.width, resolution, w.cells);

@@ -65,8 +65,7 @@ std::set<CellOffset> bruteForce(const Primitive& p, const VehicleParams& v, doub
   return cells;
 }
 
-void expectMatchesBruteForce(const Primitive& p, const VehicleParams& v, double r) {
-  const Swath w = computeSwath(p, v, r);
+void expectSwathMatchesBruteForce(const Swath& w, const Primitive& p, const VehicleParams& v, double r) {
   ASSERT_FALSE(w.cells.empty());
   EXPECT_TRUE(std::is_sorted(w.cells.begin(), w.cells.end(), rowMajorLess));
   EXPECT_EQ(std::adjacent_find(w.cells.begin(), w.cells.end()), w.cells.end()) << "duplicates";
@@ -86,6 +85,10 @@ void expectMatchesBruteForce(const Primitive& p, const VehicleParams& v, double 
   }
 }
 
+void expectMatchesBruteForce(const Primitive& p, const VehicleParams& v, double r) {
+  expectSwathMatchesBruteForce(computeSwath(p, v, r), p, v, r);
+}
+
 TEST(Swath, EveryPrimitiveMatchesBruteForceRasterisation) {
   const VehicleParams v;
   const ControlSet cs = ControlSet::build(v, {}).value();
@@ -100,6 +103,28 @@ TEST(Swath, MatchesAtOtherResolutionsAndFootprints) {
   for (double r : {0.1, 0.5, 1.0}) {
     for (const Primitive& p : cs.all()) expectMatchesBruteForce(p, v, r);
   }
+}
+
+TEST(Swath, RotatedSwathsAreTheRotatedPrimitivesSwaths) {
+  // The search space rasterises headings 0..3 and rotates their swaths for the other headings.
+  const VehicleParams v;
+  const ControlSet cs = ControlSet::build(v, {}).value();
+  std::size_t checked = 0;
+  for (const Primitive& p : cs.all()) {
+    if (p.startHeading < 4) continue;
+    const int quarters = p.startHeading / 4;
+    for (std::uint16_t qid : cs.idsFrom(p.startHeading % 4)) {
+      const Primitive& q = cs.at(qid);
+      if ((q.endHeading + 4 * quarters) % kNumHeadings != p.endHeading || q.length != p.length) continue;
+      expectSwathMatchesBruteForce(rotateSwath(computeSwath(q, v, 0.25), quarters), p, v, 0.25);
+      ++checked;
+    }
+  }
+  EXPECT_EQ(checked, cs.size() * 3 / 4);
+  const Swath base = computeFootprint(0.3, v, 0.25);
+  const Swath back = rotateSwath(rotateSwath(base, 3), 1);
+  EXPECT_EQ(back.cells, base.cells);
+  EXPECT_NE(rotateSwath(base, 1).cells, base.cells);
 }
 
 TEST(Swath, FootprintOfAnAxisAlignedVehicleIsItsCellBlock) {

@@ -38,6 +38,10 @@ struct Swath {
   std::int32_t minDx = 0, maxDx = 0, minDy = 0, maxDy = 0;  // bounding box of cells
 };
 [[nodiscard]] Swath computeSwath(const Primitive& primitive, const VehicleParams& vehicle, double resolution);
+// The swath rotated by quarterTurns * 90 degrees counter-clockwise about the start cell's centre:
+// the exact swath of the rotated primitive (the grid is symmetric about that centre), up to
+// rectangle edges lying exactly on cell borders.
+[[nodiscard]] Swath rotateSwath(const Swath& swath, int quarterTurns);
 // The footprint of a single pose at the centre of cell (0, 0), sorted and unique.
 [[nodiscard]] Swath computeFootprint(double heading, const VehicleParams& vehicle, double resolution);
 
