@@ -2,7 +2,9 @@
 // "Event records"). Unsigned integers are LEB128 varints, signed ones zigzag varints, node ids are
 // stored as varint(id + 1) so kNoNode costs one byte, doubles and floats are fixed little-endian
 // IEEE-754 bit patterns (NaN and infinities round-trip bit for bit), enums and bools are one byte
-// and checked against their range on decode.
+// and checked against their range on decode. The event time, which the planner derives from a
+// nanosecond clock, is stored as a nanosecond delta when that reproduces the double exactly, and as
+// the raw double otherwise: lossless either way.
 #pragma once
 
 #include <cstddef>
@@ -21,9 +23,15 @@ inline constexpr std::size_t kTraceCodecKindCount = 13;
 static_assert(kEventKindCount == kTraceCodecKindCount,
               "a new event kind needs a codec branch and a kTraceFormatVersion bump");
 
-// Appends the record of `event` to `out`. `prevSeq` is the seq of the previous record in the same
-// chunk, or the chunk's first seq for its first record (the seq is stored as a zigzag delta).
-void encodeTraceEvent(const Event& event, std::uint64_t prevSeq, std::vector<std::uint8_t>& out);
+// What a record is encoded relative to: the previous record of the same chunk. A chunk starts from
+// {its first seq, 0}, so every chunk decodes on its own.
+struct TraceRecordState {
+  std::uint64_t prevSeq = 0;
+  std::int64_t prevTimeNs = 0;
+};
+
+// Appends the record of `event` to `out` and advances `state`.
+void encodeTraceEvent(const Event& event, TraceRecordState& state, std::vector<std::uint8_t>& out);
 
 // Decodes exactly `count` records that must fill `bytes` exactly. On failure returns
 // ErrorKind::Corrupt whose message names `where` (e.g. "chunk at offset 1234") and the offset

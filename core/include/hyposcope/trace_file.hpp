@@ -31,8 +31,8 @@ inline constexpr std::size_t kTraceTrailerSize = 24;
 inline constexpr std::uint32_t kTraceMaxWriterBytes = 4096;
 // No frame payload (raw or stored) may exceed this; checked before any allocation.
 inline constexpr std::uint32_t kTraceMaxFramePayload = 64u << 20;
-// Events per chunk: measured in docs/trace_format.md (4096 compresses within 3% of 16384 and
-// bounds what a killed writer loses to one chunk, about 40 ms of search).
+// Events per chunk, measured in docs/trace_format.md: 4096 compresses to 15.2 B/event against 14.5
+// for 16384 and 16.5 for 1024, and bounds what a killed writer loses to one chunk (~5 ms of search).
 inline constexpr std::uint32_t kTraceDefaultChunkEvents = 4096;
 
 enum class TraceFrameType : std::uint8_t { Metadata = 1, Events = 2, Footer = 3, Bookmarks = 4 };

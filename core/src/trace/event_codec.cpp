@@ -1,6 +1,8 @@
 // Event records (docs/trace_format.md, "Event records"): kind byte, zigzag seq delta, context,
 // time, then the kind's fields in declaration order.
 #include <array>
+#include <bit>
+#include <cmath>
 #include <string>
 #include <utility>
 
@@ -260,28 +262,70 @@ constexpr std::array<Decoder, sizeof...(I)> makeDecoders(std::index_sequence<I..
 }
 constexpr auto kDecoders = makeDecoders(std::make_index_sequence<kEventKindCount>{});
 
+// Time: varint(zigzag(ns - prevNs) << 1) when double(ns) / 1e9 reproduces the time bit for bit
+// (|time| < 1e9 s keeps every term inside 64 bits), else the byte 1 and the raw f64.
+constexpr double kMaxNsTime = 1e9;
+
+bool exactNanoseconds(double t, std::int64_t& ns) {
+  if (!(std::fabs(t) < kMaxNsTime)) return false;
+  ns = std::llround(t * 1e9);
+  return std::bit_cast<std::uint64_t>(static_cast<double>(ns) / 1e9) == std::bit_cast<std::uint64_t>(t);
+}
+
+void putTime(ByteWriter& w, double t, std::int64_t& prevNs) {
+  std::int64_t ns = 0;
+  if (exactNanoseconds(t, ns)) {
+    const std::int64_t d = ns - prevNs;
+    w.varint(((static_cast<std::uint64_t>(d) << 1) ^ static_cast<std::uint64_t>(d >> 63)) << 1);
+    prevNs = ns;
+  } else {
+    w.u8(1);
+    w.f64(t);
+  }
+}
+
+double getTime(ByteReader& r, std::int64_t& prevNs) {
+  const std::uint64_t v = r.varint();
+  if (v == 1) return r.f64();
+  if (v & 1) {
+    r.fail("bad time tag");
+    return 0.0;
+  }
+  const std::uint64_t z = v >> 1;
+  const auto d = static_cast<std::int64_t>((z >> 1) ^ (~(z & 1) + 1));
+  const std::int64_t ns = static_cast<std::int64_t>(static_cast<std::uint64_t>(prevNs) + static_cast<std::uint64_t>(d));
+  if (ns <= -1'000'000'000'000'000'000 || ns >= 1'000'000'000'000'000'000) {
+    r.fail("time out of range");
+    return 0.0;
+  }
+  prevNs = ns;
+  return static_cast<double>(ns) / 1e9;
+}
+
 }  // namespace
 
-void encodeTraceEvent(const Event& event, std::uint64_t prevSeq, std::vector<std::uint8_t>& out) {
+void encodeTraceEvent(const Event& event, TraceRecordState& state, std::vector<std::uint8_t>& out) {
   ByteWriter w(out);
   w.u8(static_cast<std::uint8_t>(event.payload.index()));
-  w.zigzag(static_cast<std::int64_t>(event.seq - prevSeq));
+  w.zigzag(static_cast<std::int64_t>(event.seq - state.prevSeq));
   w.varint(event.context);
-  w.f64(event.time);
+  putTime(w, event.time, state.prevTimeNs);
   encodePayload(w, event.payload);
+  state.prevSeq = event.seq;
 }
 
 Result<std::vector<Event>> decodeTraceEvents(std::span<const std::uint8_t> bytes, std::uint64_t firstSeq,
                                              std::uint32_t count, const std::string& where) {
   ByteReader r(bytes);
-  // Every record takes at least 11 bytes (kind, seq, context, time), which bounds the reservation.
-  if (count > bytes.size() / 11) {
+  // Every record takes at least 4 bytes (kind, seq, context, time), which bounds the reservation.
+  if (count > bytes.size() / 4) {
     return makeError(ErrorKind::Corrupt, where + ": " + std::to_string(count) + " events cannot fit in " +
                                              std::to_string(bytes.size()) + " payload bytes");
   }
   std::vector<Event> events;
   events.reserve(count);
   std::uint64_t prev = firstSeq;
+  std::int64_t prevNs = 0;
   for (std::uint32_t i = 0; i < count; ++i) {
     const std::size_t start = r.pos();
     const std::uint8_t kind = r.u8();
@@ -289,7 +333,7 @@ Result<std::vector<Event>> decodeTraceEvents(std::span<const std::uint8_t> bytes
     if (r.ok() && kind >= kEventKindCount) r.fail("unknown event kind " + std::to_string(kind));
     e.seq = prev + static_cast<std::uint64_t>(r.zigzag());
     e.context = r.varint32("context");
-    e.time = r.f64();
+    e.time = getTime(r, prevNs);
     if (r.ok()) e.payload = kDecoders[kind](r);
     if (!r.ok()) {
       return makeError(ErrorKind::Corrupt, where + ": event " + std::to_string(i) + " (record at payload offset " +

@@ -21,7 +21,7 @@ struct TraceFileSink::Impl {
   // The open chunk.
   std::vector<std::uint8_t> chunk;
   FooterEntry current;
-  std::uint64_t prevSeq = 0;
+  TraceRecordState state;
   std::uint64_t recorded = 0;
   bool finished = false;
   std::optional<Error> error;
@@ -95,10 +95,9 @@ void TraceFileSink::record(const Event& event) {
   if (m.finished || m.error) return;
   if (m.current.eventCount == 0) {
     m.current.firstSeq = event.seq;
-    m.prevSeq = event.seq;
+    m.state = TraceRecordState{event.seq, 0};
   }
-  encodeTraceEvent(event, m.prevSeq, m.chunk);
-  m.prevSeq = event.seq;
+  encodeTraceEvent(event, m.state, m.chunk);
   ++m.current.eventCount;
   ++m.current.kindCounts[event.payload.index()];
   ++m.recorded;
