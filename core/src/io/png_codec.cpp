@@ -178,6 +178,21 @@ Result<RgbaImage> decodePng(std::span<const std::uint8_t> bytes, const std::stri
   if (bytes.size() < kPngSignatureSize || png_sig_cmp(bytes.data(), 0, kPngSignatureSize) != 0) {
     return makeError(ErrorKind::Parse, sourceName + ": not a PNG file (expected the 8-byte PNG signature)");
   }
+  // The IHDR chunk must come first; check its size against the limits before libpng reads on
+  // (png_read_info reads every chunk up to the first IDAT).
+  if (bytes.size() >= 24 && std::memcmp(bytes.data() + 12, "IHDR", 4) == 0) {
+    auto be32 = [&](std::size_t at) {
+      return (std::uint32_t{bytes[at]} << 24) | (std::uint32_t{bytes[at + 1]} << 16) |
+             (std::uint32_t{bytes[at + 2]} << 8) | std::uint32_t{bytes[at + 3]};
+    };
+    const std::int64_t w = be32(16);
+    const std::int64_t h = be32(20);
+    if (w > kMaxMapSide || h > kMaxMapSide || w * h > kMaxMapCells) {
+      return makeError(ErrorKind::TooLarge, sourceName + ": PNG of " + std::to_string(w) + "x" + std::to_string(h) +
+                                                " pixels exceeds the limit (" + std::to_string(kMaxMapSide) +
+                                                " per side, " + std::to_string(kMaxMapCells) + " pixels)");
+    }
+  }
   PngErrorState state;
   png_structp png = png_create_read_struct(PNG_LIBPNG_VER_STRING, &state, onPngError, onPngWarning);
   if (png == nullptr) return makeError(ErrorKind::Io, sourceName + ": libpng could not allocate a read struct");
