@@ -327,7 +327,10 @@ std::optional<LegendLayout> legendLayout(const Scene& scene, const std::vector<P
   LegendLayout l;
   const double w = pad + swatchW + gap + maxText + pad;
   const double h = 2 * pad + rowH * static_cast<double>(scene.legend.entries.size()) - 4.0;
-  l.box = {vp.x + vp.width - w - 6.0, vp.y + 6.0, w, h};
+  const LegendCorner c = scene.legend.corner;
+  const bool right = c == LegendCorner::TopRight || c == LegendCorner::BottomRight;
+  const bool bottom = c == LegendCorner::BottomRight || c == LegendCorner::BottomLeft;
+  l.box = {right ? vp.x + vp.width - w - 6.0 : vp.x + 6.0, bottom ? vp.y + vp.height - h - 6.0 : vp.y + 6.0, w, h};
   for (std::size_t i = 0; i < scene.legend.entries.size(); ++i) {
     const double y = l.box.y + pad + rowH * static_cast<double>(i);
     const double th = textHeightPx(size);

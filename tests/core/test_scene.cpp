@@ -223,6 +223,14 @@ TEST(Scene, LegendSitsInsideTheLastPanel) {
   EXPECT_TRUE(panels[1].viewport.contains(l->box.x, l->box.y));
   EXPECT_TRUE(panels[1].viewport.contains(l->box.x + l->box.width, l->box.y + l->box.height));
   EXPECT_GT(l->rows[1].swatch.y, l->rows[0].swatch.y);
+  const PixelRect& vp = panels[1].viewport;
+  EXPECT_DOUBLE_EQ(l->box.x + l->box.width, vp.x + vp.width - 6.0);  // top right by default
+  EXPECT_DOUBLE_EQ(l->box.y, vp.y + 6.0);
+  s.legend.corner = LegendCorner::BottomLeft;
+  const auto bl = legendLayout(s, panels);
+  EXPECT_DOUBLE_EQ(bl->box.x, vp.x + 6.0);
+  EXPECT_DOUBLE_EQ(bl->box.y + bl->box.height, vp.y + vp.height - 6.0);
+  EXPECT_TRUE(panels[1].viewport.contains(bl->box.x + bl->box.width, bl->box.y + bl->box.height));
   s.legend.visible = false;
   EXPECT_FALSE(legendLayout(s, panels));
 }

@@ -202,9 +202,12 @@ struct LegendEntry {
   LegendKind kind = LegendKind::Line;
 };
 
+enum class LegendCorner : std::uint8_t { TopRight, TopLeft, BottomRight, BottomLeft };
+
 struct Legend {
   std::vector<LegendEntry> entries;
-  bool visible = true;  // drawn in the top-right corner of the last panel when it has entries
+  bool visible = true;  // drawn inside the last panel's map area when it has entries
+  LegendCorner corner = LegendCorner::TopRight;
 };
 
 struct LayoutOptions {
