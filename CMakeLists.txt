@@ -29,6 +29,7 @@ if(NOT HYPOSCOPE_GIT_REV)
 endif()
 
 add_subdirectory(core)
+add_subdirectory(viewer)
 add_subdirectory(cli)
 
 if(HYPOSCOPE_BUILD_TESTS)

@@ -1,13 +1,15 @@
 include(GoogleTest)
 
 # One test executable per source file, so one suite's failure to build or run stays its own.
+# Optional further arguments are libraries the directory's tests link besides hyposcope_core,
+# e.g. hyposcope_add_test_dir(render hyposcope_render).
 function(hyposcope_add_test_dir dir)
   file(GLOB test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/test_*.cpp)
   foreach(src ${test_sources})
     get_filename_component(name ${src} NAME_WE)
     set(target ${dir}_${name})
     add_executable(${target} ${src})
-    target_link_libraries(${target} PRIVATE hyposcope_core GTest::gtest GTest::gtest_main Threads::Threads)
+    target_link_libraries(${target} PRIVATE hyposcope_core ${ARGN} GTest::gtest GTest::gtest_main Threads::Threads)
     # Tests may include core/src internals (the search engine pieces) to check them directly.
     target_include_directories(${target} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_SOURCE_DIR}/core/src)
     target_compile_definitions(${target} PRIVATE
@@ -21,6 +23,7 @@ function(hyposcope_add_test_dir dir)
 endfunction()
 
 hyposcope_add_test_dir(core)
+hyposcope_add_test_dir(render hyposcope_render)
 
 # core/ stays pure: no GL, GLFW, EGL, ImGui or HTTP header may be included under core/.
 add_test(NAME core_purity

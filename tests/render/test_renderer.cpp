@@ -1,0 +1,221 @@
+// Off-screen renders of hand-built scenes, checked pixel by pixel at positions predicted with the
+// shared layout transform. Runs under EGL on Mesa llvmpipe with no display.
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+
+#include "hyposcope/render/offscreen.hpp"
+#include "render/render_scenes.hpp"
+
+namespace hyposcope::render {
+namespace {
+
+using testing::BasicWorld;
+using testing::basicScene;
+using testing::basicWorld;
+
+Rgba pixel(const RgbaImage& img, double x, double y) {
+  const int ix = static_cast<int>(std::floor(x)), iy = static_cast<int>(std::floor(y));
+  const std::uint8_t* p = &img.pixels.at((static_cast<std::size_t>(iy) * img.width + ix) * 4);
+  return {p[0], p[1], p[2], p[3]};
+}
+
+::testing::AssertionResult near(Rgba actual, Rgba expected, int tol) {
+  const int d = std::max({std::abs(actual.r - expected.r), std::abs(actual.g - expected.g),
+                          std::abs(actual.b - expected.b), std::abs(actual.a - expected.a)});
+  if (d <= tol) return ::testing::AssertionSuccess();
+  return ::testing::AssertionFailure() << "got (" << int(actual.r) << "," << int(actual.g) << "," << int(actual.b) << ","
+                                       << int(actual.a) << "), expected (" << int(expected.r) << "," << int(expected.g)
+                                       << "," << int(expected.b) << "," << int(expected.a) << ") +-" << tol;
+}
+
+class RendererTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    auto r = OffscreenRenderer::create();
+    if (!r) GTEST_SKIP() << "EGL/OpenGL unavailable: " << r.error().describe();
+    renderer_.emplace(std::move(r).value());
+  }
+  RgbaImage render(const Scene& s, int w, int h) {
+    auto img = renderer_->render(s, w, h);
+    EXPECT_TRUE(img.ok()) << img.error().describe();
+    return img.ok() ? std::move(img).value() : RgbaImage{};
+  }
+  std::optional<OffscreenRenderer> renderer_;
+};
+
+TEST_F(RendererTest, ContextIsOpenGl33CoreOnEgl) {
+  EXPECT_NE(renderer_->context().description().find("EGL"), std::string::npos);
+  EXPECT_FALSE(renderer_->glInfo().version.empty());
+  EXPECT_GE(renderer_->glInfo().maxRenderbufferSize, 1024);
+  std::printf("[ info ] %s | GL %s | %s | MSAA samples in use: %d (max %d)\n",
+              renderer_->context().description().c_str(), renderer_->glInfo().version.c_str(),
+              renderer_->glInfo().renderer.c_str(), renderer_->samples(), renderer_->glInfo().maxSamples);
+}
+
+TEST_F(RendererTest, ColoursAppearWhereThePrimitivesAre) {
+  const BasicWorld w = basicWorld();
+  const Palette pal = Palette::paper();
+  const Scene scene = basicScene(w, pal);
+  const RgbaImage img = render(scene, 256, 256);
+  ASSERT_EQ(img.width, 256);
+  ASSERT_EQ(img.height, 256);
+  const ViewTransform t = layoutPanels(scene, 256, 256)[0].transform;
+  ASSERT_DOUBLE_EQ(t.scale, 30.0);  // 240 px for 8 m
+
+  // Along the solution, away from the markers and the expansions: green.
+  const auto& sol = w.solution;
+  for (std::size_t k = 0; k + 1 < sol.size(); ++k) {
+    for (double f : {0.7, 0.8}) {
+      const Point2 p{sol[k].x + f * (sol[k + 1].x - sol[k].x), sol[k].y + f * (sol[k + 1].y - sol[k].y)};
+      const auto px = t.toPixel(p);
+      EXPECT_TRUE(near(pixel(img, px[0], px[1]), pal.solution, 12)) << "segment " << k << " at " << f;
+    }
+  }
+  // Lethal cells: black; free: white; costly: the grey of its cost; unknown: pale blue-grey.
+  auto cellPx = [&](CellIndex c) {
+    const auto wc = w.map->cellCenter(c.x, c.y);
+    return t.toPixel(wc[0], wc[1]);
+  };
+  for (CellIndex c : {w.lethalA, w.lethalB}) {
+    const auto px = cellPx(c);
+    EXPECT_TRUE(near(pixel(img, px[0], px[1]), {0, 0, 0, 255}, 8)) << "lethal cell " << c.x << "," << c.y;
+  }
+  EXPECT_TRUE(near(pixel(img, cellPx(w.freeCell)[0], cellPx(w.freeCell)[1]), {255, 255, 255, 255}, 2));
+  EXPECT_TRUE(near(pixel(img, cellPx(w.costlyCell)[0], cellPx(w.costlyCell)[1]), costColor(128, ColorMap::grey()), 2));
+  EXPECT_TRUE(near(pixel(img, cellPx(w.unknownCell)[0], cellPx(w.unknownCell)[1]), kUnknownGrey, 2));
+  // Markers: the start's fill at its centre, the goal's at its centre.
+  const auto s = t.toPixel(w.start), g = t.toPixel(w.goal);
+  EXPECT_TRUE(near(pixel(img, s[0], s[1]), pal.start, 12));
+  EXPECT_TRUE(near(pixel(img, g[0], g[1]), pal.goal, 12));
+  // Expansion segments are dark: the darkest pixel around a segment midpoint is near black.
+  const auto& exp = std::get<PolylineLayer>(scene.panels[0].findLayer("expansions")->content);
+  int darkest = 255;
+  const auto e = exp.polyline(3);  // the outermost segment along the x axis
+  const auto m = t.toPixel((e[0].x + e[1].x) / 2, (e[0].y + e[1].y) / 2);
+  for (int dy = -1; dy <= 1; ++dy)
+    for (int dx = -1; dx <= 1; ++dx) darkest = std::min<int>(darkest, pixel(img, m[0] + dx, m[1] + dy).g);
+  EXPECT_LT(darkest, 100);  // a 1.5 px line straddling two pixel rows covers each by 3/4
+  // The margin outside the viewport is the background.
+  EXPECT_TRUE(near(pixel(img, 2, 2), {255, 255, 255, 255}, 0));
+  // The panel frame is drawn crisp on the viewport's edge pixels.
+  EXPECT_TRUE(near(pixel(img, 128, 8), {68, 68, 68, 255}, 4));
+  EXPECT_TRUE(near(pixel(img, 8, 128), {68, 68, 68, 255}, 4));
+}
+
+TEST_F(RendererTest, HiddenLayersAreNotDrawn) {
+  const BasicWorld w = basicWorld();
+  Scene scene = basicScene(w);
+  scene.panels[0].findLayer("solution")->visible = false;
+  const RgbaImage img = render(scene, 256, 256);
+  const ViewTransform t = layoutPanels(scene, 256, 256)[0].transform;
+  const auto px = t.toPixel((w.solution[1].x + w.solution[2].x) / 2, (w.solution[1].y + w.solution[2].y) / 2);
+  EXPECT_TRUE(near(pixel(img, px[0], px[1]), {255, 255, 255, 255}, 2));
+}
+
+TEST_F(RendererTest, RotatedMapsArePlacedByTheirOrigin) {
+  auto m = CostMap::create(10, 4, 0.5, {2.0, 1.0, std::numbers::pi / 2}).value();  // 5 m along +y
+  m.setCellCost(8, 1, kLethalCost);
+  const auto centre = m.cellCenter(8, 1);
+  Scene s;
+  Panel p;
+  p.region = Bounds2{-2, 0, 4, 7};
+  p.layers.push_back({"maps", true, ImageLayer{std::make_shared<const CostMap>(m), ColorMap::grey(), 1.0f}});
+  p.scaleBar = false;
+  s.panels.push_back(p);
+  const RgbaImage img = render(s, 200, 200);
+  const ViewTransform t = layoutPanels(s, 200, 200)[0].transform;
+  const auto px = t.toPixel(centre[0], centre[1]);
+  EXPECT_TRUE(near(pixel(img, px[0], px[1]), {0, 0, 0, 255}, 8));
+  // The unrotated position of that cell is outside the map: background white.
+  const auto wrong = t.toPixel(2.0 + 8.5 * 0.5, 1.0 + 1.5 * 0.5);
+  EXPECT_TRUE(near(pixel(img, wrong[0], wrong[1]), {255, 255, 255, 255}, 2));
+}
+
+TEST_F(RendererTest, DashedLinesHaveGaps) {
+  Scene s;
+  Panel p;
+  p.region = Bounds2{0, 0, 10, 10};
+  p.scaleBar = false;
+  PolylineLayer l;
+  l.style = {{220, 0, 220, 255}, 3.0f, Dash{6, 6}};
+  l.addSegment({1, 5}, {9, 5});
+  p.layers.push_back({"reroutes", true, l});
+  s.panels.push_back(p);
+  s.layout.marginPx = 0;
+  const RgbaImage img = render(s, 100, 100);  // 10 px/m; the line runs along y = 50 px
+  int on = 0, off = 0;
+  for (int x = 15; x < 85; ++x) (pixel(img, x + 0.5, 50.0).g < 100 ? on : off)++;
+  EXPECT_GT(on, 25);
+  EXPECT_GT(off, 25);
+}
+
+TEST_F(RendererTest, StatsCountTheSegmentsAndMapUploadsAreCached) {
+  const BasicWorld w = basicWorld();
+  Scene s = basicScene(w);
+  ASSERT_TRUE(renderer_->render(s, 128, 128).ok());
+  const std::size_t expansions = std::get<PolylineLayer>(s.panels[0].findLayer("expansions")->content).segmentCount();
+  // expansions + 3 solution segments + 4 frame edges (no scale bar, no legend)
+  EXPECT_EQ(renderer_->lastStats().segments, expansions + 3 + 4);
+  EXPECT_EQ(renderer_->lastStats().markers, 2u);
+  EXPECT_EQ(renderer_->lastStats().images, 1u);
+  EXPECT_EQ(renderer_->lastStats().textureUploads, 1u);
+  ASSERT_TRUE(renderer_->render(s, 128, 128).ok());
+  EXPECT_EQ(renderer_->lastStats().textureUploads, 0u) << "the same map object is not uploaded twice";
+  std::get<ImageLayer>(s.panels[0].findLayer("maps")->content).colorMap = ColorMap::tinted({255, 0, 0, 255});
+  ASSERT_TRUE(renderer_->render(s, 128, 128).ok());
+  EXPECT_EQ(renderer_->lastStats().textureUploads, 1u) << "a new colour map is a new texture";
+}
+
+TEST_F(RendererTest, TitlesAndLegendDrawText) {
+  Scene s = testing::figureScene();
+  const RgbaImage img = render(s, 512, 512);
+  const auto l = layoutPanels(s, 512, 512);
+  // Dark text pixels inside the first panel's title strip.
+  int dark = 0;
+  const PixelRect& tr = l[0].title;
+  for (int y = static_cast<int>(tr.y); y < static_cast<int>(tr.y + tr.height); ++y)
+    for (int x = static_cast<int>(tr.x); x < static_cast<int>(tr.x + tr.width); ++x) dark += pixel(img, x, y).r < 80;
+  EXPECT_GT(dark, 20);
+  const auto leg = legendLayout(s, l);
+  ASSERT_TRUE(leg);
+  const PixelRect& sw = leg->rows[0].swatch;  // SH line swatch
+  EXPECT_TRUE(near(pixel(img, sw.x + sw.width / 2, sw.y + sw.height / 2), Palette::paper().singleHypothesis, 12));
+}
+
+TEST_F(RendererTest, RefusesBadSizes) {
+  const Scene s = basicScene(basicWorld());
+  auto zero = renderer_->render(s, 0, 256);
+  ASSERT_FALSE(zero.ok());
+  EXPECT_EQ(zero.error().kind, ErrorKind::Invalid);
+  auto huge = renderer_->render(s, 100000, 100000);
+  ASSERT_FALSE(huge.ok());
+  EXPECT_EQ(huge.error().kind, ErrorKind::TooLarge);
+  EXPECT_NE(huge.error().message.find("100000x100000"), std::string::npos);
+  EXPECT_FALSE(renderer_->render(s, 256, -4).ok());
+  // Still usable afterwards.
+  EXPECT_TRUE(renderer_->render(s, 64, 64).ok());
+}
+
+TEST_F(RendererTest, EmptySceneIsBackgroundOnly) {
+  Scene s;
+  s.background = {10, 20, 30, 255};
+  const RgbaImage img = render(s, 32, 16);
+  for (int y = 0; y < 16; ++y)
+    for (int x = 0; x < 32; ++x) ASSERT_TRUE(near(pixel(img, x, y), s.background, 0));
+}
+
+TEST_F(RendererTest, TwoRenderersCoexist) {
+  auto other = OffscreenRenderer::create();
+  ASSERT_TRUE(other.ok()) << other.error().describe();
+  const Scene s = basicScene(basicWorld());
+  auto a = renderer_->render(s, 96, 96);
+  auto b = other->render(s, 96, 96);
+  ASSERT_TRUE(a.ok() && b.ok());
+  EXPECT_EQ(a->pixels, b->pixels);
+  other = OffscreenRenderer::create();  // destroying one keeps the other working
+  EXPECT_TRUE(renderer_->render(s, 96, 96).ok());
+}
+
+}  // namespace
+}  // namespace hyposcope::render

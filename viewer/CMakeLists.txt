@@ -1,0 +1,2 @@
+# viewer/: the renderer library (render/) now; the desktop debugger (app/) joins it later.
+add_subdirectory(render)

@@ -1,0 +1,27 @@
+// GLSL 330 core sources of the renderer's programs and a small compile/link helper.
+#pragma once
+
+#include <string>
+
+#include "gl.hpp"
+#include "hyposcope/result.hpp"
+
+namespace hyposcope::render {
+
+extern const char* const kSegmentVs;
+extern const char* const kSegmentFs;
+extern const char* const kMarkerVs;
+extern const char* const kMarkerFs;
+extern const char* const kTriangleVs;
+extern const char* const kTriangleFs;
+extern const char* const kImageVs;
+extern const char* const kImageFs;
+extern const char* const kGlyphVs;
+extern const char* const kGlyphFs;
+
+// Compiles and links; the error carries the program name and the driver's info log.
+[[nodiscard]] Result<GLuint> buildProgram(const std::string& name, const char* vs, const char* fs);
+// "GL_INVALID_OPERATION" etc. for glGetError codes.
+[[nodiscard]] std::string glErrorName(GLenum e);
+
+}  // namespace hyposcope::render
