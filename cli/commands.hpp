@@ -11,5 +11,6 @@ using Argv = std::vector<std::string>;
 int runMap(const Argv& args);   // map info FILE
 int runPlan(const Argv& args);  // plan PROBLEM
 int runGen(const Argv& args);   // gen (datasets)
+int runTrace(const Argv& args);  // trace info/export/bookmark(s) FILE
 
 }  // namespace hyposcope::cli

@@ -25,6 +25,7 @@ const Command kCommands[] = {
     {"gen", "generate datasets of inconsistent map histories (gen demo)", hyposcope::cli::runGen},
     {"version", "print the version and git revision", runVersion},
     {"map", "inspect map files (map info FILE)", hyposcope::cli::runMap},
+    {"trace", "inspect and export trace files (info, export)", hyposcope::cli::runTrace},
 };
 
 void printHelp(std::ostream& os) {
