@@ -305,11 +305,21 @@ inline constexpr std::uint32_t kSampleV1ChunkEvents = 256;
 inline const char* kSampleV1Metadata =
     R"({"format":"hyposcope-trace-metadata","version":1,"problem":{"name":"sample_v1"},"mode":"gegrh"})";
 
-// A fresh path under the system temp directory, unique per process and name.
+// A fresh path under the system temp directory, unique per process and name. The directory is
+// removed when the test process exits normally.
 inline std::filesystem::path tempTracePath(const std::string& name) {
-  auto dir = std::filesystem::temp_directory_path() / ("hyposcope_trace_tests_" + std::to_string(::getpid()));
-  std::filesystem::create_directories(dir);
-  auto p = dir / (name + ".hpstrace");
+  struct TempDir {
+    std::filesystem::path path = std::filesystem::temp_directory_path() /
+                                 ("hyposcope_trace_tests_" + std::to_string(::getpid()));
+    const pid_t owner = ::getpid();
+    ~TempDir() {
+      std::error_code ec;
+      if (::getpid() == owner) std::filesystem::remove_all(path, ec);
+    }
+  };
+  static const TempDir dir;
+  std::filesystem::create_directories(dir.path);
+  auto p = dir.path / (name + ".hpstrace");
   std::filesystem::remove(p);
   return p;
 }
