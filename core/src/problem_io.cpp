@@ -1,6 +1,6 @@
-// Problem files and dataset indexes: versioned JSON read with nlohmann-json. Field ranges come
+// Problem files: versioned JSON read with nlohmann-json. Field ranges come
 // from parameterSpecs() in params.cpp. Every error names the file and the field; no exception
-// leaves this file. Schema in docs/formats.md, "Problem files" and "Datasets".
+// leaves this file. Schema in docs/formats.md, "Problem files".
 #include <cmath>
 #include <fstream>
 #include <functional>
@@ -13,91 +13,28 @@
 
 #include "hyposcope/map_io.hpp"
 #include "hyposcope/problem.hpp"
+#include "io/json_io.hpp"
 
 namespace hyposcope {
 namespace {
 
 using nlohmann::json;
+using namespace jsonio;  // NOLINT(google-build-using-namespace): file-local helpers
 
 constexpr const char* kProblemFormat = "hyposcope-problem";
-constexpr const char* kDatasetFormat = "hyposcope-dataset";
-constexpr int kDatasetFormatVersion = 1;
-
-Error fieldError(ErrorKind kind, const std::string& source, const std::string& field, const std::string& what) {
-  return makeError(kind, source + ": " + field + ": " + what);
-}
-
-Result<std::string> readText(const std::filesystem::path& file, const char* what) {
-  std::error_code ec;
-  if (!std::filesystem::is_regular_file(file, ec)) {
-    return makeError(ErrorKind::Io, file.string() + ": no such file (expected a " + what + ")");
-  }
-  std::ifstream is(file, std::ios::binary);
-  if (!is) return makeError(ErrorKind::Io, file.string() + ": cannot open for reading");
-  std::stringstream ss;
-  ss << is.rdbuf();
-  if (is.bad()) return makeError(ErrorKind::Io, file.string() + ": read failed");
-  return ss.str();
-}
-
-Result<json> parseJson(const std::string& text, const std::string& source) {
-  try {
-    json j = json::parse(text);
-    if (!j.is_object()) return makeError(ErrorKind::Parse, source + ": expected a JSON object at the top level");
-    return j;
-  } catch (const json::parse_error& e) {
-    // Turn the byte offset into line:column for the message.
-    std::size_t line = 1, col = 1;
-    for (std::size_t i = 0; i + 1 < e.byte && i < text.size(); ++i) {
-      if (text[i] == '\n') {
-        ++line;
-        col = 1;
-      } else {
-        ++col;
-      }
-    }
-    return makeError(ErrorKind::Parse, source + ":" + std::to_string(line) + ":" + std::to_string(col) +
-                                           ": invalid JSON (" + e.what() + ")");
-  }
-}
-
-Result<void> checkKeys(const json& obj, const std::set<std::string>& allowed, const std::string& source,
-                       const std::string& where) {
-  for (const auto& item : obj.items()) {
-    if (allowed.count(item.key()) == 0) {
-      std::string list;
-      for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;
-      const std::string field = where.empty() ? item.key() : where + "." + item.key();
-      return fieldError(ErrorKind::Invalid, source, field, "unknown key (expected one of: " + list + ")");
-    }
-  }
-  return {};
-}
-
-Result<void> checkHeader(const json& j, const char* format, int version, const std::string& source) {
-  const auto f = j.find("format");
-  if (f == j.end() || !f->is_string() || f->get<std::string>() != format) {
-    return makeError(ErrorKind::Version, source + ": \"format\" is " + (f == j.end() ? "missing" : f->dump()) +
-                                             ", expected \"" + format + "\"");
-  }
-  const auto v = j.find("version");
-  if (v == j.end() || !v->is_number_integer() || v->get<std::int64_t>() != version) {
-    return makeError(ErrorKind::Version, source + ": \"version\" is " + (v == j.end() ? "missing" : v->dump()) +
-                                             ", this reader knows version " + std::to_string(version));
-  }
-  return {};
-}
 
 // A finite number; `field` is the dotted name used in messages.
 Result<double> getNumber(const json& v, const std::string& source, const std::string& field) {
-  if (!v.is_number()) return fieldError(ErrorKind::Invalid, source, field, "expected a number, got " + v.dump());
+  if (!v.is_number())
+    return fieldError(ErrorKind::Invalid, source, field, "expected a number, got " + v.dump());
   const double d = v.get<double>();
-  if (!std::isfinite(d)) return fieldError(ErrorKind::Invalid, source, field, "expected a finite number");
+  if (!std::isfinite(d))
+    return fieldError(ErrorKind::Invalid, source, field, "expected a finite number");
   return d;
 }
 
-Result<void> readOptional(const json& obj, const char* key, const std::string& source, const std::string& where,
-                          double& out) {
+Result<void> readOptional(const json& obj, const char* key, const std::string& source,
+                          const std::string& where, double& out) {
   const auto it = obj.find(key);
   if (it == obj.end()) return {};
   auto d = getNumber(*it, source, where + "." + key);
@@ -106,9 +43,10 @@ Result<void> readOptional(const json& obj, const char* key, const std::string& s
   return {};
 }
 
-Result<void> readRequired(const json& obj, const char* key, const std::string& source, const std::string& where,
-                          double& out) {
-  if (!obj.contains(key)) return fieldError(ErrorKind::Invalid, source, where + "." + key, "missing (required)");
+Result<void> readRequired(const json& obj, const char* key, const std::string& source,
+                          const std::string& where, double& out) {
+  if (!obj.contains(key))
+    return fieldError(ErrorKind::Invalid, source, where + "." + key, "missing (required)");
   return readOptional(obj, key, source, where, out);
 }
 
@@ -120,12 +58,14 @@ const ParamSpec* findSpec(std::string_view group, std::string_view name) {
 }
 
 bool isIntegerParam(std::string_view name) {
-  return name == "clock_check_interval" || name == "unknown_cost" || name == "reroute_max_expansions";
+  return name == "clock_check_interval" || name == "unknown_cost" ||
+         name == "reroute_max_expansions";
 }
 
 // Reads one declared numeric parameter, checking its declared range before storing it, so no
 // value is ever narrowed or clamped silently.
-Result<double> readParam(const json& v, const std::string& source, std::string_view group, const std::string& name) {
+Result<double> readParam(const json& v, const std::string& source, std::string_view group,
+                         const std::string& name) {
   const std::string field = std::string(group) + "." + name;
   const ParamSpec* spec = findSpec(group, name);
   if (spec == nullptr) return fieldError(ErrorKind::Invalid, source, field, "unknown key");
@@ -136,7 +76,8 @@ Result<double> readParam(const json& v, const std::string& source, std::string_v
   if (!d.ok()) return d;
   if (*d < spec->min || *d > spec->max) {
     std::ostringstream os;
-    os << "value " << *d << " outside the declared range [" << spec->min << ", " << spec->max << "]";
+    os << "value " << *d << " outside the declared range [" << spec->min << ", " << spec->max
+       << "]";
     return fieldError(ErrorKind::Invalid, source, field, os.str());
   }
   return d;
@@ -151,7 +92,8 @@ const std::map<std::string, Setter>& vehicleSetters() {
       {"max_speed", [](Problem& p, double v) { p.vehicle.maxSpeed = v; }},
       {"max_acceleration", [](Problem& p, double v) { p.vehicle.maxAcceleration = v; }},
       {"max_deceleration", [](Problem& p, double v) { p.vehicle.maxDeceleration = v; }},
-      {"max_lateral_acceleration", [](Problem& p, double v) { p.vehicle.maxLateralAcceleration = v; }},
+      {"max_lateral_acceleration",
+       [](Problem& p, double v) { p.vehicle.maxLateralAcceleration = v; }},
       {"min_turning_radius", [](Problem& p, double v) { p.vehicle.minTurningRadius = v; }},
       {"terrain_speed_floor", [](Problem& p, double v) { p.vehicle.terrainSpeedFloor = v; }},
   };
@@ -163,8 +105,10 @@ const std::map<std::string, Setter>& plannerSetters() {
       {"time_limit", [](Problem& p, double v) { p.planner.timeLimit = v; }},
       {"initial_epsilon", [](Problem& p, double v) { p.planner.initialEpsilon = v; }},
       {"epsilon_step", [](Problem& p, double v) { p.planner.epsilonStep = v; }},
-      {"clock_check_interval", [](Problem& p, double v) { p.planner.clockCheckInterval = static_cast<int>(v); }},
-      {"unknown_cost", [](Problem& p, double v) { p.planner.unknownCost = static_cast<std::uint8_t>(v); }},
+      {"clock_check_interval",
+       [](Problem& p, double v) { p.planner.clockCheckInterval = static_cast<int>(v); }},
+      {"unknown_cost",
+       [](Problem& p, double v) { p.planner.unknownCost = static_cast<std::uint8_t>(v); }},
       {"reroute_time_share", [](Problem& p, double v) { p.planner.rerouteTimeShare = v; }},
       {"reroute_max_expansions",
        [](Problem& p, double v) { p.planner.rerouteMaxExpansions = static_cast<std::int64_t>(v); }},
@@ -178,8 +122,10 @@ std::set<std::string> keysOf(const std::map<std::string, Setter>& m, std::set<st
   return extra;
 }
 
-Result<void> readGroup(const json& j, const char* group, const std::map<std::string, Setter>& setters,
-                       const std::set<std::string>& otherKeys, const std::string& source, Problem& p) {
+Result<void> readGroup(const json& j, const char* group,
+                       const std::map<std::string, Setter>& setters,
+                       const std::set<std::string>& otherKeys, const std::string& source,
+                       Problem& p) {
   const auto it = j.find(group);
   if (it == j.end()) return {};
   if (!it->is_object()) return fieldError(ErrorKind::Invalid, source, group, "expected an object");
@@ -196,23 +142,30 @@ Result<void> readGroup(const json& j, const char* group, const std::map<std::str
 
 Result<void> readStartGoal(const json& j, const std::string& source, Problem& p) {
   const auto s = j.find("start");
-  if (s == j.end() || !s->is_object()) return fieldError(ErrorKind::Invalid, source, "start", "expected an object");
+  if (s == j.end() || !s->is_object())
+    return fieldError(ErrorKind::Invalid, source, "start", "expected an object");
   if (auto r = checkKeys(*s, {"x", "y", "heading", "speed"}, source, "start"); !r.ok()) return r;
-  for (auto r : {readRequired(*s, "x", source, "start", p.start.x), readRequired(*s, "y", source, "start", p.start.y),
-                 readOptional(*s, "heading", source, "start", p.start.heading),
-                 readOptional(*s, "speed", source, "start", p.start.speed)}) {
+  for (const auto& r : {readRequired(*s, "x", source, "start", p.start.x),
+                        readRequired(*s, "y", source, "start", p.start.y),
+                        readOptional(*s, "heading", source, "start", p.start.heading),
+                        readOptional(*s, "speed", source, "start", p.start.speed)}) {
     if (!r.ok()) return r;
   }
-  if (p.start.speed < 0.0) return fieldError(ErrorKind::Invalid, source, "start.speed", "expected a speed >= 0");
+  if (p.start.speed < 0.0)
+    return fieldError(ErrorKind::Invalid, source, "start.speed", "expected a speed >= 0");
   const auto g = j.find("goal");
-  if (g == j.end() || !g->is_object()) return fieldError(ErrorKind::Invalid, source, "goal", "expected an object");
-  if (auto r = checkKeys(*g, {"x", "y", "heading", "position_tolerance", "heading_tolerance"}, source, "goal");
+  if (g == j.end() || !g->is_object())
+    return fieldError(ErrorKind::Invalid, source, "goal", "expected an object");
+  if (auto r = checkKeys(*g, {"x", "y", "heading", "position_tolerance", "heading_tolerance"},
+                         source, "goal");
       !r.ok()) {
     return r;
   }
-  for (auto r : {readRequired(*g, "x", source, "goal", p.goal.x), readRequired(*g, "y", source, "goal", p.goal.y),
-                 readOptional(*g, "position_tolerance", source, "goal", p.goal.positionTolerance),
-                 readOptional(*g, "heading_tolerance", source, "goal", p.goal.headingTolerance)}) {
+  for (const auto& r :
+       {readRequired(*g, "x", source, "goal", p.goal.x),
+        readRequired(*g, "y", source, "goal", p.goal.y),
+        readOptional(*g, "position_tolerance", source, "goal", p.goal.positionTolerance),
+        readOptional(*g, "heading_tolerance", source, "goal", p.goal.headingTolerance)}) {
     if (!r.ok()) return r;
   }
   if (const auto h = g->find("heading"); h != g->end() && !h->is_null()) {
@@ -225,14 +178,16 @@ Result<void> readStartGoal(const json& j, const std::string& source, Problem& p)
 
 Result<void> readLatticeAndPlanner(const json& j, const std::string& source, Problem& p) {
   if (auto r = readGroup(j, "vehicle", vehicleSetters(), {}, source, p); !r.ok()) return r;
-  if (auto r = readGroup(j, "lattice", {{"spacing", [](Problem& q, double v) { q.lattice.spacing = v; }}},
+  if (auto r = readGroup(j, "lattice",
+                         {{"spacing", [](Problem& q, double v) { q.lattice.spacing = v; }}},
                          {"speed_levels"}, source, p);
       !r.ok()) {
     return r;
   }
   if (const auto l = j.find("lattice"); l != j.end()) {
     if (const auto s = l->find("speed_levels"); s != l->end()) {
-      if (!s->is_array()) return fieldError(ErrorKind::Invalid, source, "lattice.speed_levels", "expected an array");
+      if (!s->is_array())
+        return fieldError(ErrorKind::Invalid, source, "lattice.speed_levels", "expected an array");
       p.lattice.speedLevels.clear();
       for (std::size_t i = 0; i < s->size(); ++i) {
         auto d = getNumber((*s)[i], source, "lattice.speed_levels[" + std::to_string(i) + "]");
@@ -241,22 +196,30 @@ Result<void> readLatticeAndPlanner(const json& j, const std::string& source, Pro
       }
     }
   }
-  if (auto r = readGroup(j, "planner", plannerSetters(), {"mode", "unknown_policy"}, source, p); !r.ok()) return r;
+  if (auto r = readGroup(j, "planner", plannerSetters(), {"mode", "unknown_policy"}, source, p);
+      !r.ok())
+    return r;
   if (const auto pl = j.find("planner"); pl != j.end()) {
     if (const auto m = pl->find("mode"); m != pl->end()) {
-      if (!m->is_string()) return fieldError(ErrorKind::Invalid, source, "planner.mode", "expected a string");
+      if (!m->is_string())
+        return fieldError(ErrorKind::Invalid, source, "planner.mode", "expected a string");
       auto mode = parseMode(m->get<std::string>());
-      if (!mode.ok()) return fieldError(ErrorKind::Invalid, source, "planner.mode", mode.error().message);
+      if (!mode.ok())
+        return fieldError(ErrorKind::Invalid, source, "planner.mode", mode.error().message);
       p.planner.mode = *mode;
     }
     if (const auto u = pl->find("unknown_policy"); u != pl->end()) {
-      if (!u->is_string()) return fieldError(ErrorKind::Invalid, source, "planner.unknown_policy", "expected a string");
+      if (!u->is_string())
+        return fieldError(ErrorKind::Invalid, source, "planner.unknown_policy",
+                          "expected a string");
       auto policy = parseUnknownPolicy(u->get<std::string>());
-      if (!policy.ok()) return fieldError(ErrorKind::Invalid, source, "planner.unknown_policy", policy.error().message);
+      if (!policy.ok())
+        return fieldError(ErrorKind::Invalid, source, "planner.unknown_policy",
+                          policy.error().message);
       p.planner.unknownPolicy = *policy;
     }
   }
-  for (auto r : {validate(p.vehicle), validate(p.lattice), validate(p.planner)}) {
+  for (const auto& r : {validate(p.vehicle), validate(p.lattice), validate(p.planner)}) {
     if (!r.ok()) return makeError(r.error().kind, source + ": " + r.error().message);
   }
   return {};
@@ -264,22 +227,19 @@ Result<void> readLatticeAndPlanner(const json& j, const std::string& source, Pro
 
 Result<void> checkFinite(const Problem& p, const std::string& source) {
   const std::pair<const char*, double> values[] = {
-      {"start.x", p.start.x}, {"start.y", p.start.y}, {"start.heading", p.start.heading},
-      {"start.speed", p.start.speed}, {"goal.x", p.goal.x}, {"goal.y", p.goal.y},
-      {"goal.position_tolerance", p.goal.positionTolerance}, {"goal.heading_tolerance", p.goal.headingTolerance},
+      {"start.x", p.start.x},
+      {"start.y", p.start.y},
+      {"start.heading", p.start.heading},
+      {"start.speed", p.start.speed},
+      {"goal.x", p.goal.x},
+      {"goal.y", p.goal.y},
+      {"goal.position_tolerance", p.goal.positionTolerance},
+      {"goal.heading_tolerance", p.goal.headingTolerance},
       {"goal.heading", p.goal.heading.value_or(0.0)}};
   for (const auto& [name, v] : values) {
-    if (!std::isfinite(v)) return fieldError(ErrorKind::Invalid, source, name, "expected a finite number");
+    if (!std::isfinite(v))
+      return fieldError(ErrorKind::Invalid, source, name, "expected a finite number");
   }
-  return {};
-}
-
-Result<void> writeText(const std::string& text, const std::filesystem::path& file) {
-  std::ofstream os(file, std::ios::binary | std::ios::trunc);
-  if (!os) return makeError(ErrorKind::Io, file.string() + ": cannot open for writing");
-  os << text;
-  os.close();
-  if (!os) return makeError(ErrorKind::Io, file.string() + ": write failed");
   return {};
 }
 
@@ -291,32 +251,39 @@ Result<Problem> parseProblem(const std::string& text, const std::filesystem::pat
     auto parsed = parseJson(text, sourceName);
     if (!parsed.ok()) return parsed.error();
     const json& j = *parsed;
-    if (auto r = checkHeader(j, kProblemFormat, kProblemFormatVersion, sourceName); !r.ok()) return r.error();
-    if (auto r = checkKeys(j, {"format", "version", "name", "maps", "start", "goal", "vehicle", "lattice", "planner"},
-                           sourceName, "");
+    if (auto r = checkHeader(j, kProblemFormat, kProblemFormatVersion, sourceName); !r.ok())
+      return r.error();
+    if (auto r = checkKeys(
+            j,
+            {"format", "version", "name", "maps", "start", "goal", "vehicle", "lattice", "planner"},
+            sourceName, "");
         !r.ok()) {
       return r.error();
     }
     Problem p;
     if (const auto n = j.find("name"); n != j.end()) {
-      if (!n->is_string()) return fieldError(ErrorKind::Invalid, sourceName, "name", "expected a string");
+      if (!n->is_string())
+        return fieldError(ErrorKind::Invalid, sourceName, "name", "expected a string");
       p.name = n->get<std::string>();
     }
     const auto maps = j.find("maps");
     if (maps == j.end() || !maps->is_array() || maps->empty()) {
-      return fieldError(ErrorKind::Invalid, sourceName, "maps", "expected a non-empty array of map paths, newest first");
+      return fieldError(ErrorKind::Invalid, sourceName, "maps",
+                        "expected a non-empty array of map paths, newest first");
     }
     for (std::size_t i = 0; i < maps->size(); ++i) {
       if (!(*maps)[i].is_string() || (*maps)[i].get<std::string>().empty()) {
-        return fieldError(ErrorKind::Invalid, sourceName, "maps[" + std::to_string(i) + "]", "expected a path string");
+        return fieldError(ErrorKind::Invalid, sourceName, "maps[" + std::to_string(i) + "]",
+                          "expected a path string");
       }
       p.mapPaths.push_back((*maps)[i].get<std::string>());
     }
     if (auto r = readStartGoal(j, sourceName, p); !r.ok()) return r.error();
     if (auto r = readLatticeAndPlanner(j, sourceName, p); !r.ok()) return r.error();
     if (p.mapPaths.size() > kMaxHypotheses) {
-      return fieldError(ErrorKind::TooLarge, sourceName, "maps",
-                        std::to_string(p.mapPaths.size()) + " maps, at most " + std::to_string(kMaxHypotheses));
+      return fieldError(
+          ErrorKind::TooLarge, sourceName, "maps",
+          std::to_string(p.mapPaths.size()) + " maps, at most " + std::to_string(kMaxHypotheses));
     }
     std::vector<CostMap> costMaps;
     for (std::size_t i = 0; i < p.mapPaths.size(); ++i) {
@@ -324,12 +291,14 @@ Result<Problem> parseProblem(const std::string& text, const std::filesystem::pat
       if (path.is_relative()) path = baseDir / path;
       auto m = loadCostMap(path);
       if (!m.ok()) {
-        return fieldError(m.error().kind, sourceName, "maps[" + std::to_string(i) + "]", m.error().message);
+        return fieldError(m.error().kind, sourceName, "maps[" + std::to_string(i) + "]",
+                          m.error().message);
       }
       costMaps.push_back(std::move(m).value());
     }
     auto world = WorldStack::create(std::move(costMaps));
-    if (!world.ok()) return makeError(world.error().kind, sourceName + ": " + world.error().message);
+    if (!world.ok())
+      return makeError(world.error().kind, sourceName + ": " + world.error().message);
     p.world = std::move(world).value();
     if (auto r = validateProblem(p, sourceName); !r.ok()) return r.error();
     return p;
@@ -346,12 +315,13 @@ Result<Problem> readProblem(const std::filesystem::path& file) {
 
 Result<void> validateProblem(const Problem& p, const std::string& sourceName) {
   if (auto r = checkFinite(p, sourceName); !r.ok()) return r;
-  if (p.world.size() == 0) return makeError(ErrorKind::Invalid, sourceName + ": the problem has no maps");
+  if (p.world.size() == 0)
+    return makeError(ErrorKind::Invalid, sourceName + ": the problem has no maps");
   if (!p.world.insideAny(p.start.x, p.start.y)) {
     const Bounds2 b = p.world.worldBounds();
     std::ostringstream os;
-    os << "(" << p.start.x << ", " << p.start.y << ") lies outside every map (union of bounds x " << b.minX << ".."
-       << b.maxX << ", y " << b.minY << ".." << b.maxY << ")";
+    os << "(" << p.start.x << ", " << p.start.y << ") lies outside every map (union of bounds x "
+       << b.minX << ".." << b.maxX << ", y " << b.minY << ".." << b.maxY << ")";
     return fieldError(ErrorKind::Invalid, sourceName, "start", os.str());
   }
   if (!p.world.insideAny(p.goal.x, p.goal.y)) {
@@ -360,15 +330,18 @@ Result<void> validateProblem(const Problem& p, const std::string& sourceName) {
     return fieldError(ErrorKind::Invalid, sourceName, "goal", os.str());
   }
   if (p.goal.positionTolerance <= 0.0) {
-    return fieldError(ErrorKind::Invalid, sourceName, "goal.position_tolerance", "expected a value > 0 (m)");
+    return fieldError(ErrorKind::Invalid, sourceName, "goal.position_tolerance",
+                      "expected a value > 0 (m)");
   }
   if (p.goal.headingTolerance <= 0.0 || p.goal.headingTolerance > std::numbers::pi) {
-    return fieldError(ErrorKind::Invalid, sourceName, "goal.heading_tolerance", "expected a value in (0, pi] (rad)");
+    return fieldError(ErrorKind::Invalid, sourceName, "goal.heading_tolerance",
+                      "expected a value in (0, pi] (rad)");
   }
   if (p.start.speed < 0.0 || p.start.speed > p.vehicle.maxSpeed) {
-    return fieldError(ErrorKind::Invalid, sourceName, "start.speed", "expected 0 <= speed <= vehicle.max_speed");
+    return fieldError(ErrorKind::Invalid, sourceName, "start.speed",
+                      "expected 0 <= speed <= vehicle.max_speed");
   }
-  for (auto r : {validate(p.vehicle), validate(p.lattice), validate(p.planner)}) {
+  for (const auto& r : {validate(p.vehicle), validate(p.lattice), validate(p.planner)}) {
     if (!r.ok()) return makeError(r.error().kind, sourceName + ": " + r.error().message);
   }
   return {};
@@ -377,16 +350,18 @@ Result<void> validateProblem(const Problem& p, const std::string& sourceName) {
 Result<void> writeProblem(const Problem& p, const std::filesystem::path& file) {
   const std::string source = file.string();
   if (auto r = checkFinite(p, source); !r.ok()) return r;
-  for (auto r : {validate(p.vehicle), validate(p.lattice), validate(p.planner)}) {
+  for (const auto& r : {validate(p.vehicle), validate(p.lattice), validate(p.planner)}) {
     if (!r.ok()) return makeError(r.error().kind, source + ": " + r.error().message);
   }
-  if (p.mapPaths.empty()) return fieldError(ErrorKind::Invalid, source, "maps", "expected at least one map path");
+  if (p.mapPaths.empty())
+    return fieldError(ErrorKind::Invalid, source, "maps", "expected at least one map path");
   json j;
   j["format"] = kProblemFormat;
   j["version"] = kProblemFormatVersion;
   j["name"] = p.name;
   j["maps"] = p.mapPaths;
-  j["start"] = {{"x", p.start.x}, {"y", p.start.y}, {"heading", p.start.heading}, {"speed", p.start.speed}};
+  j["start"] = {
+      {"x", p.start.x}, {"y", p.start.y}, {"heading", p.start.heading}, {"speed", p.start.speed}};
   j["goal"] = {{"x", p.goal.x},
                {"y", p.goal.y},
                {"heading", p.goal.heading ? json(*p.goal.heading) : json(nullptr)},
@@ -414,66 +389,6 @@ Result<void> writeProblem(const Problem& p, const std::filesystem::path& file) {
                   {"reroute_max_expansions", pl.rerouteMaxExpansions},
                   {"failed_reroute_penalty", pl.failedReroutePenalty}};
   return writeText(j.dump(2) + "\n", file);
-}
-
-Result<DatasetIndex> readDatasetIndex(const std::filesystem::path& folderOrIndex) {
-  std::error_code ec;
-  const bool isDir = std::filesystem::is_directory(folderOrIndex, ec);
-  const std::filesystem::path file = isDir ? folderOrIndex / "index.json" : folderOrIndex;
-  const std::string source = file.string();
-  auto text = readText(file, "dataset index.json");
-  if (!text.ok()) return text.error();
-  try {
-    auto parsed = parseJson(*text, source);
-    if (!parsed.ok()) return parsed.error();
-    const json& j = *parsed;
-    if (auto r = checkHeader(j, kDatasetFormat, kDatasetFormatVersion, source); !r.ok()) return r.error();
-    if (auto r = checkKeys(j, {"format", "version", "name", "problems"}, source, ""); !r.ok()) return r.error();
-    DatasetIndex index;
-    index.root = std::filesystem::absolute(file, ec).parent_path();
-    if (ec) return makeError(ErrorKind::Io, source + ": cannot resolve the dataset folder");
-    if (const auto n = j.find("name"); n != j.end()) {
-      if (!n->is_string()) return fieldError(ErrorKind::Invalid, source, "name", "expected a string");
-      index.name = n->get<std::string>();
-    }
-    const auto probs = j.find("problems");
-    if (probs == j.end() || !probs->is_array()) {
-      return fieldError(ErrorKind::Invalid, source, "problems", "expected an array of problem file paths");
-    }
-    std::set<std::filesystem::path> seen;
-    for (std::size_t i = 0; i < probs->size(); ++i) {
-      const std::string field = "problems[" + std::to_string(i) + "]";
-      if (!(*probs)[i].is_string() || (*probs)[i].get<std::string>().empty()) {
-        return fieldError(ErrorKind::Invalid, source, field, "expected a path string");
-      }
-      std::filesystem::path path = (*probs)[i].get<std::string>();
-      if (path.is_relative()) path = index.root / path;
-      path = path.lexically_normal();
-      if (!seen.insert(path).second) return fieldError(ErrorKind::Invalid, source, field, "duplicate problem path");
-      index.problems.push_back(path);
-    }
-    return index;
-  } catch (const json::exception& e) {
-    return makeError(ErrorKind::Parse, source + ": " + e.what());
-  }
-}
-
-Result<void> writeDatasetIndex(const DatasetIndex& index) {
-  if (index.root.empty()) return makeError(ErrorKind::Invalid, "dataset index: root folder is empty");
-  std::error_code ec;
-  std::filesystem::create_directories(index.root, ec);
-  if (ec) return makeError(ErrorKind::Io, index.root.string() + ": cannot create the dataset folder: " + ec.message());
-  const std::filesystem::path root = std::filesystem::absolute(index.root, ec).lexically_normal();
-  json problems = json::array();
-  for (const auto& p : index.problems) {
-    const std::filesystem::path abs = std::filesystem::absolute(p, ec).lexically_normal();
-    const std::filesystem::path rel = abs.lexically_relative(root);
-    const bool inside = !rel.empty() && *rel.begin() != "..";
-    problems.push_back((inside ? rel : abs).generic_string());
-  }
-  json j = {{"format", kDatasetFormat}, {"version", kDatasetFormatVersion}, {"name", index.name},
-            {"problems", problems}};
-  return writeText(j.dump(2) + "\n", root / "index.json");
 }
 
 }  // namespace hyposcope
