@@ -23,7 +23,8 @@ constexpr const char* kMapHelp =
 
 constexpr const char* kInfoHelp =
     "Usage: hyposcope map info FILE [--json] [--resolution M]\n\n"
-    "FILE is a ROS map_server YAML (.yaml/.yml, with its PGM/PNG image) or a Moving AI map (.map).\n\n"
+    "FILE is a ROS map_server YAML (.yaml/.yml, with its PGM/PNG image) or a Moving AI map "
+    "(.map).\n\n"
     "Options:\n"
     "  --json           print one JSON object instead of text\n"
     "  --resolution M   metres per cell for a Moving AI map (default 1)\n"
@@ -48,9 +49,12 @@ constexpr std::array<CostBin, 7> kBins = {{{"free", "free (0)", 0, 0},
 
 std::string rosModeName(RosMapMode m) {
   switch (m) {
-    case RosMapMode::Trinary: return "trinary";
-    case RosMapMode::Scale: return "scale";
-    case RosMapMode::Raw: return "raw";
+    case RosMapMode::Trinary:
+      return "trinary";
+    case RosMapMode::Scale:
+      return "scale";
+    case RosMapMode::Raw:
+      return "raw";
   }
   return "?";
 }
@@ -71,15 +75,16 @@ std::string describeFormat(const std::string& file) {
   auto meta = parseRosMapYaml(ss.str(), file);
   if (!meta.ok()) return "ROS map_server YAML";
   std::ostringstream os;
-  os << "ROS map_server YAML (image " << meta->image << ", mode " << rosModeName(meta->mode) << ", negate "
-     << (meta->negate ? 1 : 0) << ", occupied_thresh " << meta->occupiedThresh << ", free_thresh "
-     << meta->freeThresh << ")";
+  os << "ROS map_server YAML (image " << meta->image << ", mode " << rosModeName(meta->mode)
+     << ", negate " << (meta->negate ? 1 : 0) << ", occupied_thresh " << meta->occupiedThresh
+     << ", free_thresh " << meta->freeThresh << ")";
   return os.str();
 }
 
 std::string percent(std::size_t n, std::size_t total) {
   char buf[32];
-  std::snprintf(buf, sizeof buf, "%.2f%%", total == 0 ? 0.0 : 100.0 * static_cast<double>(n) / total);
+  std::snprintf(buf, sizeof buf, "%.2f%%",
+                total == 0 ? 0.0 : 100.0 * static_cast<double>(n) / static_cast<double>(total));
   return buf;
 }
 
@@ -95,7 +100,8 @@ int runInfo(const Argv& argv) {
   const auto resolution = args.number("resolution");
   if (!args.ok()) return usageError("map info", args.error());
   if (resolution && lowerExtension(file) != ".map") {
-    return usageError("map info", "--resolution applies to Moving AI .map files only (a ROS YAML has its own)");
+    return usageError("map info",
+                      "--resolution applies to Moving AI .map files only (a ROS YAML has its own)");
   }
   auto map = resolution ? readMovingAiMap(file, *resolution) : loadCostMap(file);
   if (!map.ok()) {
@@ -122,14 +128,18 @@ int runInfo(const Argv& argv) {
     j["width_m"] = m.width() * m.resolution();
     j["height_m"] = m.height() * m.resolution();
     j["origin"] = {{"x", m.origin().x}, {"y", m.origin().y}, {"yaw", m.origin().yaw}};
-    j["bounds"] = {{"min_x", bounds.minX}, {"min_y", bounds.minY}, {"max_x", bounds.maxX}, {"max_y", bounds.maxY}};
+    j["bounds"] = {{"min_x", bounds.minX},
+                   {"min_y", bounds.minY},
+                   {"max_x", bounds.maxX},
+                   {"max_y", bounds.maxY}};
     nlohmann::json h = nlohmann::json::object();
     for (std::size_t b = 0; b < kBins.size(); ++b) {
       h[kBins[b].key] = {{"min_cost", kBins[b].lo},
                          {"max_cost", kBins[b].hi},
                          {"count", counts[b]},
-                         {"percent", m.cellCount() == 0 ? 0.0 : 100.0 * static_cast<double>(counts[b]) /
-                                                                    static_cast<double>(m.cellCount())}};
+                         {"percent", m.cellCount() == 0 ? 0.0
+                                                        : 100.0 * static_cast<double>(counts[b]) /
+                                                              static_cast<double>(m.cellCount())}};
     }
     j["histogram"] = h;
     std::cout << j.dump(2) << "\n";
@@ -137,12 +147,13 @@ int runInfo(const Argv& argv) {
   }
   std::cout << "file:        " << file << "\n"
             << "format:      " << format << "\n"
-            << "size:        " << m.width() << " x " << m.height() << " cells (" << m.cellCount() << "), "
-            << m.width() * m.resolution() << " x " << m.height() * m.resolution() << " m\n"
+            << "size:        " << m.width() << " x " << m.height() << " cells (" << m.cellCount()
+            << "), " << m.width() * m.resolution() << " x " << m.height() * m.resolution() << " m\n"
             << "resolution:  " << m.resolution() << " m/cell\n"
-            << "origin:      x " << m.origin().x << ", y " << m.origin().y << ", yaw " << m.origin().yaw << "\n"
-            << "bounds:      x " << bounds.minX << " .. " << bounds.maxX << ", y " << bounds.minY << " .. "
-            << bounds.maxY << " m\n"
+            << "origin:      x " << m.origin().x << ", y " << m.origin().y << ", yaw "
+            << m.origin().yaw << "\n"
+            << "bounds:      x " << bounds.minX << " .. " << bounds.maxX << ", y " << bounds.minY
+            << " .. " << bounds.maxY << " m\n"
             << "costs:\n";
   for (std::size_t b = 0; b < kBins.size(); ++b) {
     char line[96];

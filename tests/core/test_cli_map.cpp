@@ -51,7 +51,8 @@ class CliMap : public ::testing::Test {
  protected:
   void SetUp() override {
     static std::atomic<int> counter{0};
-    dir_ = fs::temp_directory_path() / ("hyposcope_cli_" + std::to_string(::getpid()) + "_" + std::to_string(counter++));
+    dir_ = fs::temp_directory_path() /
+           ("hyposcope_cli_" + std::to_string(::getpid()) + "_" + std::to_string(counter++));
     fs::create_directories(dir_);
   }
   void TearDown() override { fs::remove_all(dir_); }
@@ -150,13 +151,14 @@ TEST_F(CliMap, UsageErrorsExitWithTwo) {
 }
 
 TEST(CliMapShared, DepotInfo) {
-  const fs::path depot = fs::path(HYPOSCOPE_SOURCE_DIR) / ".." / "shared" / "maps" / "ros" / "nav2_bringup" / "depot.yaml";
+  const fs::path depot = fs::path(HYPOSCOPE_SOURCE_DIR) / ".." / "shared" / "maps" / "ros" /
+                         "nav2_bringup" / "depot.yaml";
   if (!fs::exists(depot)) GTEST_SKIP() << "shared map folder is absent (" << depot << ")";
   auto r = runStdout("map info \"" + depot.string() + "\" --json");
   ASSERT_EQ(r.code, 0) << r.out;
   const auto j = nlohmann::json::parse(r.out);
   EXPECT_EQ(j["format"], "ros");
-  EXPECT_EQ(j["width_cells"], 604);   // the PGM header of depot.pgm
+  EXPECT_EQ(j["width_cells"], 604);  // the PGM header of depot.pgm
   EXPECT_EQ(j["height_cells"], 307);
   EXPECT_DOUBLE_EQ(j["resolution"].get<double>(), 0.05);
   EXPECT_EQ(j["histogram"]["unknown"]["count"], 0);  // free_thresh 0.25 turns 205-grey into free

@@ -35,7 +35,8 @@ class ImageIo : public ::testing::Test {
 
 GrayImage ramp(int w, int h) {
   GrayImage g{w, h, std::vector<std::uint8_t>(static_cast<std::size_t>(w) * h)};
-  for (std::size_t i = 0; i < g.pixels.size(); ++i) g.pixels[i] = static_cast<std::uint8_t>((i * 37) % 256);
+  for (std::size_t i = 0; i < g.pixels.size(); ++i)
+    g.pixels[i] = static_cast<std::uint8_t>((i * 37) % 256);
   return g;
 }
 
@@ -98,7 +99,8 @@ TEST_F(ImageIo, TruncatedPgmIsAnErrorNamingFileAndExpectedSize) {
 }
 
 TEST_F(ImageIo, BadHeadersAreParseErrors) {
-  for (const char* text : {"P5\nabc 10\n255\n", "P5\n10\n", "P5\n4 4\n0\n", "P5\n4 4\n70000\n", "P5 4 4 255"}) {
+  for (const char* text :
+       {"P5\nabc 10\n255\n", "P5\n10\n", "P5\n4 4\n0\n", "P5\n4 4\n70000\n", "P5 4 4 255"}) {
     auto img = readImage(write("bad.pgm", text));
     ASSERT_FALSE(img.ok()) << text;
     EXPECT_EQ(img.error().kind, ErrorKind::Parse) << text << ": " << img.error().describe();
@@ -132,7 +134,8 @@ TEST_F(ImageIo, ColourPngIsAveragedToGrey) {
   auto img = readImage(dir_ / "c.png");
   ASSERT_TRUE(img.ok());
   for (int i = 0; i < 3; ++i) {
-    const double mean = (rgba.pixels[4 * i] + rgba.pixels[4 * i + 1] + rgba.pixels[4 * i + 2]) / 3.0;
+    const double mean =
+        (rgba.pixels[4 * i] + rgba.pixels[4 * i + 1] + rgba.pixels[4 * i + 2]) / 3.0;
     EXPECT_EQ(img->pixels[i], std::lround(mean)) << i;
   }
 }
@@ -162,7 +165,8 @@ TEST_F(ImageIo, GarbageNeverCrashes) {
 const fs::path kSharedMaps = fs::path(HYPOSCOPE_SOURCE_DIR) / ".." / "shared" / "maps";
 
 TEST(ImageIoShared, StagePngsDecode) {
-  if (!fs::is_directory(kSharedMaps)) GTEST_SKIP() << "shared map folder " << kSharedMaps << " is absent";
+  if (!fs::is_directory(kSharedMaps))
+    GTEST_SKIP() << "shared map folder " << kSharedMaps << " is absent";
   // Sizes as reported by file(1) for the shared bitmaps.
   auto autolab = readImage(kSharedMaps / "stage" / "autolab.png");  // 1-bit grey
   ASSERT_TRUE(autolab.ok()) << autolab.error().describe();
@@ -176,7 +180,8 @@ TEST(ImageIoShared, StagePngsDecode) {
 }
 
 TEST(ImageIoShared, RosPgmsDecodeWithTheirHeaderSizes) {
-  if (!fs::is_directory(kSharedMaps)) GTEST_SKIP() << "shared map folder " << kSharedMaps << " is absent";
+  if (!fs::is_directory(kSharedMaps))
+    GTEST_SKIP() << "shared map folder " << kSharedMaps << " is absent";
   auto img = readImage(kSharedMaps / "ros" / "nav2_bringup" / "depot.pgm");
   ASSERT_TRUE(img.ok()) << img.error().describe();
   EXPECT_EQ(img->width, 604);

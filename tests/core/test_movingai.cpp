@@ -23,7 +23,8 @@ class MovingAi : public ::testing::Test {
  protected:
   void SetUp() override {
     static std::atomic<int> counter{0};
-    dir_ = fs::temp_directory_path() / ("hyposcope_mai_" + std::to_string(::getpid()) + "_" + std::to_string(counter++));
+    dir_ = fs::temp_directory_path() /
+           ("hyposcope_mai_" + std::to_string(::getpid()) + "_" + std::to_string(counter++));
     fs::create_directories(dir_);
   }
   void TearDown() override { fs::remove_all(dir_); }
@@ -44,7 +45,9 @@ std::string mapText(const std::vector<std::string>& rows, const std::string& eol
   return s;
 }
 
-bool blocked(char c) { return c == '@' || c == 'O' || c == 'T' || c == 'W'; }
+bool blocked(char c) {
+  return c == '@' || c == 'O' || c == 'T' || c == 'W';
+}
 
 TEST_F(MovingAi, RowZeroIsTheTopAndTheLegendMapsToCosts) {
   auto map = readMovingAiMap(write("a.map", mapText(kRows)), 0.5);
@@ -89,9 +92,12 @@ TEST_F(MovingAi, BadMapsNameTheLine) {
   std::string fewer = mapText({"....", "....", "...."});
   fewer.replace(fewer.find("height 3"), 8, "height 5");
   expectLineError(readMovingAiMap(write("few.map", fewer)), "expected 5 map rows");
-  expectLineError(readMovingAiMap(write("more.map", mapText({"....", "...."}) + "....\n")), "more.map:7:");
-  expectLineError(readMovingAiMap(write("type.map", "type hex\nheight 1\nwidth 1\nmap\n.\n")), "type.map:1:");
-  expectLineError(readMovingAiMap(write("h.map", "type octile\nheight -1\nwidth 1\nmap\n.\n")), "h.map:2:");
+  expectLineError(readMovingAiMap(write("more.map", mapText({"....", "...."}) + "....\n")),
+                  "more.map:7:");
+  expectLineError(readMovingAiMap(write("type.map", "type hex\nheight 1\nwidth 1\nmap\n.\n")),
+                  "type.map:1:");
+  expectLineError(readMovingAiMap(write("h.map", "type octile\nheight -1\nwidth 1\nmap\n.\n")),
+                  "h.map:2:");
   expectLineError(readMovingAiMap(write("nomap.map", "type octile\nheight 1\nwidth 1\n")), "'map'");
   auto huge = readMovingAiMap(write("huge.map", "type octile\nheight 100000\nwidth 100000\nmap\n"));
   ASSERT_FALSE(huge.ok());
@@ -124,13 +130,19 @@ TEST_F(MovingAi, OtherCostsGoToTheNearestClass) {
     int best = 1000;
     for (int k : {0, s, 254}) best = std::min(best, std::abs(k - target));
     EXPECT_EQ(std::abs(got - target), best) << c;
-    if (std::abs(0 - target) == std::abs(s - target) && target != s) EXPECT_EQ(got, s) << c;
-    if (std::abs(254 - target) == std::abs(s - target) && target != s) EXPECT_EQ(got, 254) << c;
+    if (std::abs(0 - target) == std::abs(s - target) && target != s) {
+      EXPECT_EQ(got, s) << c;
+    }
+    if (std::abs(254 - target) == std::abs(s - target) && target != s) {
+      EXPECT_EQ(got, 254) << c;
+    }
   }
 }
 
 TEST_F(MovingAi, ScenariosInBothDialects) {
-  const std::string v1 = "version 1\r\n0\tmaps/a b.map\t49\t49\t1\t11\t1\t12\t1\r\n3\tx.map\t32\t32\t21\t14\t9\t0\t23.65685425\r\n";
+  const std::string v1 =
+      "version 1\r\n0\tmaps/a "
+      "b.map\t49\t49\t1\t11\t1\t12\t1\r\n3\tx.map\t32\t32\t21\t14\t9\t0\t23.65685425\r\n";
   auto a = readScenario(write("a.scen", v1));
   ASSERT_TRUE(a.ok()) << a.error().describe();
   ASSERT_EQ(a->size(), 2u);
@@ -141,7 +153,9 @@ TEST_F(MovingAi, ScenariosInBothDialects) {
   EXPECT_EQ((*a)[1].goalX, 9);
   EXPECT_EQ((*a)[1].goalY, 0);
   EXPECT_DOUBLE_EQ((*a)[1].optimalLength, 23.65685425);
-  const std::string v10 = "version 1.0\n96 maps/bgmaps/AR0205SR.map 512 512 384 377 112 232 386.52\n1   m.map  512\t512 170 351 172 357 6.83\n";
+  const std::string v10 =
+      "version 1.0\n96 maps/bgmaps/AR0205SR.map 512 512 384 377 112 232 386.52\n1   m.map  "
+      "512\t512 170 351 172 357 6.83\n";
   auto b = readScenario(write("b.scen", v10));
   ASSERT_TRUE(b.ok()) << b.error().describe();
   ASSERT_EQ(b->size(), 2u);
@@ -168,8 +182,9 @@ TEST_F(MovingAi, BadScenarioRowsNameTheLine) {
 }
 
 TEST_F(MovingAi, ScenarioRoundTrip) {
-  std::vector<ScenarioEntry> entries = {{0, "maps/a.map", 49, 49, 1, 11, 1, 12, 1.0},
-                                        {12, "with space.map", 512, 256, 511, 255, 0, 0, 1234.5678901234}};
+  std::vector<ScenarioEntry> entries = {
+      {0, "maps/a.map", 49, 49, 1, 11, 1, 12, 1.0},
+      {12, "with space.map", 512, 256, 511, 255, 0, 0, 1234.5678901234}};
   ASSERT_TRUE(writeScenario(entries, dir_ / "rt.scen").ok());
   auto back = readScenario(dir_ / "rt.scen");
   ASSERT_TRUE(back.ok()) << back.error().describe();
@@ -181,7 +196,8 @@ TEST_F(MovingAi, ScenarioRoundTrip) {
     EXPECT_EQ((*back)[i].mapHeight, entries[i].mapHeight);
     EXPECT_EQ((*back)[i].startX, entries[i].startX);
     EXPECT_EQ((*back)[i].goalY, entries[i].goalY);
-    EXPECT_EQ((*back)[i].optimalLength, entries[i].optimalLength);  // exact: shortest round-trip text
+    EXPECT_EQ((*back)[i].optimalLength,
+              entries[i].optimalLength);  // exact: shortest round-trip text
   }
   entries[0].map = "tab\tname";
   EXPECT_FALSE(writeScenario(entries, dir_ / "bad.scen").ok());
@@ -228,7 +244,8 @@ TEST(MovingAiShared, BerlinWithCrlfLoads) {
   SKIP_WITHOUT_SHARED_MAPS();
   std::ifstream is(kMai / "grid" / "Berlin_0_256.map", std::ios::binary);
   std::string all((std::istreambuf_iterator<char>(is)), std::istreambuf_iterator<char>());
-  ASSERT_NE(all.find("\r\n"), std::string::npos) << "expected CRLF line endings in Berlin_0_256.map";
+  ASSERT_NE(all.find("\r\n"), std::string::npos)
+      << "expected CRLF line endings in Berlin_0_256.map";
   auto map = readMovingAiMap(kMai / "grid" / "Berlin_0_256.map");
   ASSERT_TRUE(map.ok()) << map.error().describe();
   EXPECT_EQ(map->width(), 256);
@@ -241,7 +258,8 @@ TEST(MovingAiShared, BootybayHasSwampAndWater) {
   const fs::path f = kMai / "grid" / "bootybay.map";
   const auto lines = fileLines(f);
   std::size_t swamps = 0;
-  for (std::size_t i = 4; i < lines.size(); ++i) swamps += static_cast<std::size_t>(std::count(lines[i].begin(), lines[i].end(), 'S'));
+  for (std::size_t i = 4; i < lines.size(); ++i)
+    swamps += static_cast<std::size_t>(std::count(lines[i].begin(), lines[i].end(), 'S'));
   ASSERT_GT(swamps, 0u);
   auto map = readMovingAiMap(f);
   ASSERT_TRUE(map.ok());
@@ -283,7 +301,9 @@ TEST(MovingAiShared, ScenariosOfBothDialectsLoadAndEndOnFreeCells) {
   ASSERT_TRUE(dot.ok()) << dot.error().describe();
   EXPECT_EQ(dot->size(), 885u);  // as counted in the shared README
   for (const auto& e : fs::directory_iterator(kMai / "mapf")) {
-    if (e.path().extension() == ".scen") EXPECT_TRUE(readScenario(e.path()).ok()) << e.path();
+    if (e.path().extension() == ".scen") {
+      EXPECT_TRUE(readScenario(e.path()).ok()) << e.path();
+    }
   }
 }
 

@@ -37,7 +37,8 @@ void appendToVector(png_structp png, png_bytep data, png_size_t n) {
 
 // Writes a PNG of the given colour type and bit depth with raw libpng. `rows` holds packed
 // samples exactly as libpng expects them (16-bit samples big-endian).
-std::vector<std::uint8_t> writeRawPng(int w, int h, int colorType, int bitDepth, std::vector<std::uint8_t>& rows,
+std::vector<std::uint8_t> writeRawPng(int w, int h, int colorType, int bitDepth,
+                                      std::vector<std::uint8_t>& rows,
                                       const std::vector<png_color>& palette = {},
                                       const std::vector<png_byte>& trns = {}) {
   std::vector<std::uint8_t> out;
@@ -48,8 +49,8 @@ std::vector<std::uint8_t> writeRawPng(int w, int h, int colorType, int bitDepth,
   for (int y = 0; y < h; ++y) rowPtrs[static_cast<std::size_t>(y)] = rows.data() + stride * y;
   if (setjmp(png_jmpbuf(png)) == 0) {
     png_set_write_fn(png, &out, appendToVector, nullptr);
-    png_set_IHDR(png, info, w, h, bitDepth, colorType, PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT,
-                 PNG_FILTER_TYPE_DEFAULT);
+    png_set_IHDR(png, info, w, h, bitDepth, colorType, PNG_INTERLACE_NONE,
+                 PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
     if (!palette.empty()) png_set_PLTE(png, info, palette.data(), static_cast<int>(palette.size()));
     if (!trns.empty()) png_set_tRNS(png, info, trns.data(), static_cast<int>(trns.size()), nullptr);
     png_write_info(png, info);
@@ -63,7 +64,8 @@ std::vector<std::uint8_t> writeRawPng(int w, int h, int colorType, int bitDepth,
 }
 
 std::uint32_t be32(const std::uint8_t* p) {
-  return (std::uint32_t{p[0]} << 24) | (std::uint32_t{p[1]} << 16) | (std::uint32_t{p[2]} << 8) | p[3];
+  return (std::uint32_t{p[0]} << 24) | (std::uint32_t{p[1]} << 16) | (std::uint32_t{p[2]} << 8) |
+         p[3];
 }
 
 void putBe32(std::vector<std::uint8_t>& v, std::uint32_t x) {
@@ -101,7 +103,8 @@ TEST(PngCodec, DecodesGreyAlphaRgbAndSixteenBit) {
   auto gaPng = writeRawPng(3, 1, PNG_COLOR_TYPE_GRAY_ALPHA, 8, ga);
   auto gaImg = decodePng(gaPng, "ga");
   ASSERT_TRUE(gaImg.ok()) << gaImg.error().describe();
-  EXPECT_EQ(gaImg->pixels, (std::vector<std::uint8_t>{10, 10, 10, 200, 20, 20, 20, 0, 30, 30, 30, 255}));
+  EXPECT_EQ(gaImg->pixels,
+            (std::vector<std::uint8_t>{10, 10, 10, 200, 20, 20, 20, 0, 30, 30, 30, 255}));
   // RGB, 8-bit: alpha filled opaque
   std::vector<std::uint8_t> rgb = {1, 2, 3, 4, 5, 6};
   auto rgbImg = decodePng(writeRawPng(2, 1, PNG_COLOR_TYPE_RGB, 8, rgb), "rgb");
@@ -134,7 +137,8 @@ TEST(PngCodec, DecodesPaletteWithTransparency) {
   std::vector<std::uint8_t> idx = {0, 1, 1};
   auto img = decodePng(writeRawPng(3, 1, PNG_COLOR_TYPE_PALETTE, 8, idx, palette, trns), "pal");
   ASSERT_TRUE(img.ok()) << img.error().describe();
-  EXPECT_EQ(img->pixels, (std::vector<std::uint8_t>{255, 0, 0, 64, 0, 128, 255, 255, 0, 128, 255, 255}));
+  EXPECT_EQ(img->pixels,
+            (std::vector<std::uint8_t>{255, 0, 0, 64, 0, 128, 255, 255, 0, 128, 255, 255}));
 }
 
 TEST(PngCodec, EveryTruncationIsAnErrorNamingTheSource) {
@@ -164,7 +168,8 @@ TEST(PngCodec, FlippedBytesNeverCrash) {
 }
 
 TEST(PngCodec, NotAPngIsAParseError) {
-  const std::vector<std::uint8_t> text = {'P', '5', '\n', '1', ' ', '1', '\n', '2', '5', '5', '\n', 0};
+  const std::vector<std::uint8_t> text = {'P',  '5', '\n', '1', ' ',  '1',
+                                          '\n', '2', '5',  '5', '\n', 0};
   auto r = decodePng(text, "x.pgm");
   ASSERT_FALSE(r.ok());
   EXPECT_EQ(r.error().kind, ErrorKind::Parse);
@@ -188,18 +193,22 @@ TEST(PngCodec, HugeDimensionsAreRefusedBeforeAllocating) {
 }
 
 TEST(PngCodec, EncodeRefusesInconsistentImages) {
-  EXPECT_EQ(encodePng(RgbaImage{2, 2, std::vector<std::uint8_t>(15)}).error().kind, ErrorKind::Invalid);
+  EXPECT_EQ(encodePng(RgbaImage{2, 2, std::vector<std::uint8_t>(15)}).error().kind,
+            ErrorKind::Invalid);
   EXPECT_EQ(encodePng(RgbaImage{0, 2, {}}).error().kind, ErrorKind::Invalid);
-  EXPECT_EQ(encodePng(RgbaImage{static_cast<int>(kMaxMapSide) + 1, 1, {}}).error().kind, ErrorKind::TooLarge);
+  EXPECT_EQ(encodePng(RgbaImage{static_cast<int>(kMaxMapSide) + 1, 1, {}}).error().kind,
+            ErrorKind::TooLarge);
 }
 
 TEST(PngCodec, WritePngFileWritesDecodableFile) {
-  const auto dir = std::filesystem::temp_directory_path() / ("hyposcope_png_" + std::to_string(::getpid()));
+  const auto dir =
+      std::filesystem::temp_directory_path() / ("hyposcope_png_" + std::to_string(::getpid()));
   std::filesystem::create_directories(dir);
   const RgbaImage img = patternImage(9, 4);
   ASSERT_TRUE(writePngFile(img, dir / "a.png").ok());
   std::ifstream is(dir / "a.png", std::ios::binary);
-  std::vector<std::uint8_t> bytes((std::istreambuf_iterator<char>(is)), std::istreambuf_iterator<char>());
+  std::vector<std::uint8_t> bytes((std::istreambuf_iterator<char>(is)),
+                                  std::istreambuf_iterator<char>());
   auto back = decodePng(bytes, "a.png");
   ASSERT_TRUE(back.ok());
   EXPECT_EQ(*back, img);

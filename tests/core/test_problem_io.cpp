@@ -25,7 +25,8 @@ class ProblemIo : public ::testing::Test {
  protected:
   void SetUp() override {
     static std::atomic<int> counter{0};
-    dir_ = fs::temp_directory_path() / ("hyposcope_prob_" + std::to_string(::getpid()) + "_" + std::to_string(counter++));
+    dir_ = fs::temp_directory_path() /
+           ("hyposcope_prob_" + std::to_string(::getpid()) + "_" + std::to_string(counter++));
     fs::create_directories(dir_ / "maps");
     // A 10 x 8 m Moving AI map at 1 m/cell (origin 0,0) and a 4 x 4 m ROS map at (20, 0).
     std::string mai = "type octile\nheight 8\nwidth 10\nmap\n";
@@ -72,22 +73,42 @@ TEST_F(ProblemIo, MinimalProblemTakesTheDeclaredDefaults) {
   EXPECT_EQ(p->planner, PlannerParams{});
   // The declared defaults in parameterSpecs() agree with what was applied.
   for (const auto& s : parameterSpecs()) {
-    if (s.group == "vehicle" && s.name == "max_speed") EXPECT_DOUBLE_EQ(p->vehicle.maxSpeed, s.defaultValue);
-    if (s.group == "planner" && s.name == "unknown_cost") EXPECT_DOUBLE_EQ(p->planner.unknownCost, s.defaultValue);
+    if (s.group == "vehicle" && s.name == "max_speed") {
+      EXPECT_DOUBLE_EQ(p->vehicle.maxSpeed, s.defaultValue);
+    }
+    if (s.group == "planner" && s.name == "unknown_cost") {
+      EXPECT_DOUBLE_EQ(p->planner.unknownCost, s.defaultValue);
+    }
   }
 }
 
 TEST_F(ProblemIo, ReadsEveryField) {
   json j = minimal();
   j["start"] = {{"x", 1.0}, {"y", 1.0}, {"heading", 0.5}, {"speed", 1.0}};
-  j["goal"] = {{"x", 8.0}, {"y", 7.0}, {"heading", -1.0}, {"position_tolerance", 0.75}, {"heading_tolerance", 0.3}};
-  j["vehicle"] = {{"length", 2.0}, {"width", 1.0}, {"max_speed", 3.0}, {"max_acceleration", 0.5},
-                  {"max_deceleration", 1.5}, {"max_lateral_acceleration", 1.2}, {"min_turning_radius", 3.0},
+  j["goal"] = {{"x", 8.0},
+               {"y", 7.0},
+               {"heading", -1.0},
+               {"position_tolerance", 0.75},
+               {"heading_tolerance", 0.3}};
+  j["vehicle"] = {{"length", 2.0},
+                  {"width", 1.0},
+                  {"max_speed", 3.0},
+                  {"max_acceleration", 0.5},
+                  {"max_deceleration", 1.5},
+                  {"max_lateral_acceleration", 1.2},
+                  {"min_turning_radius", 3.0},
                   {"terrain_speed_floor", 0.5}};
   j["lattice"] = {{"spacing", 0.5}, {"speed_levels", {1.0, 2.0}}};
-  j["planner"] = {{"mode", "gegrh"}, {"time_limit", 2.5}, {"initial_epsilon", 3.0}, {"epsilon_step", 0.5},
-                  {"clock_check_interval", 16}, {"unknown_policy", "lethal"}, {"unknown_cost", 100},
-                  {"reroute_time_share", 0.5}, {"reroute_max_expansions", 500}, {"failed_reroute_penalty", 30.0}};
+  j["planner"] = {{"mode", "gegrh"},
+                  {"time_limit", 2.5},
+                  {"initial_epsilon", 3.0},
+                  {"epsilon_step", 0.5},
+                  {"clock_check_interval", 16},
+                  {"unknown_policy", "lethal"},
+                  {"unknown_cost", 100},
+                  {"reroute_time_share", 0.5},
+                  {"reroute_max_expansions", 500},
+                  {"failed_reroute_penalty", 30.0}};
   auto p = parse(j);
   ASSERT_TRUE(p.ok()) << p.error().describe();
   EXPECT_EQ(p->start, (StartState{1.0, 1.0, 0.5, 1.0}));
@@ -133,7 +154,8 @@ TEST_F(ProblemIo, WrittenFileNamesEveryDeclaredParameter) {
   std::ifstream is(dir_ / "w.json");
   const json j = json::parse(is);
   for (const auto& s : parameterSpecs()) {
-    EXPECT_TRUE(j.at(std::string(s.group)).contains(std::string(s.name))) << s.group << "." << s.name;
+    EXPECT_TRUE(j.at(std::string(s.group)).contains(std::string(s.name)))
+        << s.group << "." << s.name;
   }
   for (const char* k : {"mode", "unknown_policy"}) EXPECT_TRUE(j["planner"].contains(k)) << k;
   EXPECT_TRUE(j["lattice"].contains("speed_levels"));
@@ -261,7 +283,8 @@ TEST_F(ProblemIo, DatasetIndexRoundTrip) {
     ASSERT_TRUE(back.ok()) << back.error().describe();
     EXPECT_EQ(back->name, "tiny");
     EXPECT_EQ(back->root, fs::absolute(dir_ / "ds"));
-    EXPECT_EQ(back->problems, index.problems);  // absolute; missing files are the caller's to report
+    EXPECT_EQ(back->problems,
+              index.problems);  // absolute; missing files are the caller's to report
   }
 }
 
@@ -274,7 +297,8 @@ TEST_F(ProblemIo, DatasetIndexErrors) {
   EXPECT_NE(readDatasetIndex(dir_ / "ds").error().message.find("extra"), std::string::npos);
   write(R"({"format":"hyposcope-dataset","version":1,"name":"x","problems":[3]})");
   EXPECT_NE(readDatasetIndex(dir_ / "ds").error().message.find("problems[0]"), std::string::npos);
-  write(R"({"format":"hyposcope-dataset","version":1,"name":"x","problems":["a.json","./a.json"]})");
+  write(
+      R"({"format":"hyposcope-dataset","version":1,"name":"x","problems":["a.json","./a.json"]})");
   EXPECT_NE(readDatasetIndex(dir_ / "ds").error().message.find("duplicate"), std::string::npos);
   write("{not json");
   EXPECT_EQ(readDatasetIndex(dir_ / "ds").error().kind, ErrorKind::Parse);

@@ -26,7 +26,8 @@ class RosMap : public ::testing::Test {
  protected:
   void SetUp() override {
     static std::atomic<int> counter{0};
-    dir_ = fs::temp_directory_path() / ("hyposcope_ros_" + std::to_string(::getpid()) + "_" + std::to_string(counter++));
+    dir_ = fs::temp_directory_path() /
+           ("hyposcope_ros_" + std::to_string(::getpid()) + "_" + std::to_string(counter++));
     fs::create_directories(dir_);
   }
   void TearDown() override { fs::remove_all(dir_); }
@@ -70,9 +71,10 @@ TEST(RosMapYaml, ParsesCommentsQuotesDefaultsAndTrailingSpaces) {
   EXPECT_DOUBLE_EQ(meta->occupiedThresh, 0.65);
   EXPECT_DOUBLE_EQ(meta->freeThresh, 0.196);
   EXPECT_EQ(meta->mode, RosMapMode::Trinary);
-  auto full = parseRosMapYaml("image: 'a.png'\nresolution: 1\norigin: [0,0,0]\nnegate: 1\nmode: scale\n"
-                              "occupied_thresh: 0.9\nfree_thresh: 0.1\n",
-                              "f.yaml");
+  auto full = parseRosMapYaml(
+      "image: 'a.png'\nresolution: 1\norigin: [0,0,0]\nnegate: 1\nmode: scale\n"
+      "occupied_thresh: 0.9\nfree_thresh: 0.1\n",
+      "f.yaml");
   ASSERT_TRUE(full.ok()) << full.error().describe();
   EXPECT_TRUE(full->negate);
   EXPECT_EQ(full->mode, RosMapMode::Scale);
@@ -80,12 +82,14 @@ TEST(RosMapYaml, ParsesCommentsQuotesDefaultsAndTrailingSpaces) {
   EXPECT_DOUBLE_EQ(full->freeThresh, 0.1);
 }
 
-void expectError(const std::string& yaml, ErrorKind kind, const std::vector<std::string>& mentions) {
+void expectError(const std::string& yaml, ErrorKind kind,
+                 const std::vector<std::string>& mentions) {
   auto r = parseRosMapYaml(yaml, "bad.yaml");
   ASSERT_FALSE(r.ok()) << yaml;
   EXPECT_EQ(r.error().kind, kind) << yaml << " -> " << r.error().describe();
   EXPECT_NE(r.error().message.find("bad.yaml"), std::string::npos);
-  for (const auto& m : mentions) EXPECT_NE(r.error().message.find(m), std::string::npos) << r.error().message;
+  for (const auto& m : mentions)
+    EXPECT_NE(r.error().message.find(m), std::string::npos) << r.error().message;
 }
 
 TEST(RosMapYaml, MissingResolution) {
@@ -93,26 +97,36 @@ TEST(RosMapYaml, MissingResolution) {
 }
 
 TEST(RosMapYaml, NegativeZeroAndNanResolution) {
-  expectError("image: a.pgm\nresolution: -0.05\norigin: [0, 0, 0]\n", ErrorKind::Invalid, {":2:", "resolution"});
-  expectError("image: a.pgm\nresolution: 0\norigin: [0, 0, 0]\n", ErrorKind::Invalid, {":2:", "resolution"});
-  expectError("image: a.pgm\nresolution: nan\norigin: [0, 0, 0]\n", ErrorKind::Invalid, {"resolution", "finite"});
-  expectError("image: a.pgm\nresolution: fast\norigin: [0, 0, 0]\n", ErrorKind::Invalid, {"resolution"});
+  expectError("image: a.pgm\nresolution: -0.05\norigin: [0, 0, 0]\n", ErrorKind::Invalid,
+              {":2:", "resolution"});
+  expectError("image: a.pgm\nresolution: 0\norigin: [0, 0, 0]\n", ErrorKind::Invalid,
+              {":2:", "resolution"});
+  expectError("image: a.pgm\nresolution: nan\norigin: [0, 0, 0]\n", ErrorKind::Invalid,
+              {"resolution", "finite"});
+  expectError("image: a.pgm\nresolution: fast\norigin: [0, 0, 0]\n", ErrorKind::Invalid,
+              {"resolution"});
 }
 
 TEST(RosMapYaml, UnknownModeAndMalformedOrigin) {
-  expectError("image: a.pgm\nresolution: 1\norigin: [0, 0, 0]\nmode: fancy\n", ErrorKind::Invalid, {":4:", "mode"});
-  expectError("image: a.pgm\nresolution: 1\norigin: [0, 0]\n", ErrorKind::Invalid, {":3:", "origin"});
+  expectError("image: a.pgm\nresolution: 1\norigin: [0, 0, 0]\nmode: fancy\n", ErrorKind::Invalid,
+              {":4:", "mode"});
+  expectError("image: a.pgm\nresolution: 1\norigin: [0, 0]\n", ErrorKind::Invalid,
+              {":3:", "origin"});
   expectError("image: a.pgm\nresolution: 1\norigin: [0, x, 0]\n", ErrorKind::Invalid, {"origin"});
-  expectError("image: a.pgm\nresolution: 1\norigin: 0, 0, 0\n", ErrorKind::Parse, {"origin", "[x, y, yaw]"});
+  expectError("image: a.pgm\nresolution: 1\norigin: 0, 0, 0\n", ErrorKind::Parse,
+              {"origin", "[x, y, yaw]"});
   expectError("image: a.pgm\nresolution: 1\n", ErrorKind::Invalid, {"origin"});
 }
 
 TEST(RosMapYaml, TyposDuplicatesAndBadThresholdsAreErrors) {
-  expectError("image: a.pgm\nresolution: 1\norigin: [0,0,0]\nfree_tresh: 0.2\n", ErrorKind::Invalid, {"free_tresh"});
-  expectError("image: a.pgm\nresolution: 1\nresolution: 2\norigin: [0,0,0]\n", ErrorKind::Invalid, {"duplicate"});
-  expectError("image: a.pgm\nresolution: 1\norigin: [0,0,0]\nfree_thresh: 0.7\n", ErrorKind::Invalid,
-              {"free_thresh"});
-  expectError("image: a.pgm\nresolution: 1\norigin: [0,0,0]\nnegate: maybe\n", ErrorKind::Invalid, {"negate"});
+  expectError("image: a.pgm\nresolution: 1\norigin: [0,0,0]\nfree_tresh: 0.2\n", ErrorKind::Invalid,
+              {"free_tresh"});
+  expectError("image: a.pgm\nresolution: 1\nresolution: 2\norigin: [0,0,0]\n", ErrorKind::Invalid,
+              {"duplicate"});
+  expectError("image: a.pgm\nresolution: 1\norigin: [0,0,0]\nfree_thresh: 0.7\n",
+              ErrorKind::Invalid, {"free_thresh"});
+  expectError("image: a.pgm\nresolution: 1\norigin: [0,0,0]\nnegate: maybe\n", ErrorKind::Invalid,
+              {"negate"});
 }
 
 TEST_F(RosMap, ImageRowZeroIsTheTopAndOriginIsTheLowerLeftPixel) {
@@ -145,7 +159,8 @@ TEST_F(RosMap, TrinaryThresholdsAreStrictAsInRos1) {
   auto map = readRosMap(dir_ / "t.yaml");
   ASSERT_TRUE(map.ok()) << map.error().describe();
   for (std::size_t i = 0; i < px.size(); ++i) {
-    EXPECT_EQ(map->cellCost(static_cast<int>(i), 0), trinaryCost(px[i], occTh, freeTh)) << int(px[i]);
+    EXPECT_EQ(map->cellCost(static_cast<int>(i), 0), trinaryCost(px[i], occTh, freeTh))
+        << int(px[i]);
   }
   EXPECT_EQ(map->cellCost(3, 0), 255);  // pixel 90: occ == occupied_thresh, not above it
   EXPECT_EQ(map->cellCost(7, 0), 255);  // pixel 205: occ == free_thresh, not below it
@@ -168,7 +183,9 @@ TEST_F(RosMap, ScaleModeFollowsMapServerValues) {
   std::vector<std::uint8_t> px(256);
   for (int v = 0; v < 256; ++v) px[v] = static_cast<std::uint8_t>(v);
   pgm("s.pgm", 256, 1, px);
-  write("s.yaml", "image: s.pgm\nresolution: 1\norigin: [0,0,0]\nmode: scale\noccupied_thresh: 0.8\nfree_thresh: 0.1\n");
+  write("s.yaml",
+        "image: s.pgm\nresolution: 1\norigin: [0,0,0]\nmode: scale\noccupied_thresh: "
+        "0.8\nfree_thresh: 0.1\n");
   auto map = readRosMap(dir_ / "s.yaml");
   ASSERT_TRUE(map.ok()) << map.error().describe();
   for (int v = 0; v < 256; ++v) {
@@ -180,7 +197,8 @@ TEST_F(RosMap, ScaleModeFollowsMapServerValues) {
       expected = 0;
     } else {
       const double ratio = (occ - 0.1) / (0.8 - 0.1);
-      const int value = static_cast<int>(1 + 98 * ratio);  // map_server's 1..99, same rounding steps
+      const int value =
+          static_cast<int>(1 + 98 * ratio);  // map_server's 1..99, same rounding steps
       expected = static_cast<int>(std::lround(value * 253.0 / 100.0));
     }
     EXPECT_EQ(map->cellCost(v, 0), expected) << "pixel " << v;
@@ -204,7 +222,8 @@ TEST_F(RosMap, AlphaTransparentIsUnknownInScaleAndAveragedInTrinary) {
   EXPECT_EQ(scale->cellCost(2, 0), trinaryCost(60, 0.65, 0.196));  // occ 0.76: occupied
   auto tri = readRosMap(dir_ / "tri.yaml");
   ASSERT_TRUE(tri.ok());
-  // map_server averages alpha in with R, G, B in trinary mode: (60*3 + 255) / 4 = 108.75 -> unknown.
+  // map_server averages alpha in with R, G, B in trinary mode: (60*3 + 255) / 4 = 108.75 ->
+  // unknown.
   EXPECT_EQ(tri->cellCost(2, 0), trinaryCost((60.0 * 3 + 255.0) / 4.0, 0.65, 0.196));
   EXPECT_EQ(tri->cellCost(2, 0), 255);
 }
@@ -273,7 +292,8 @@ TEST_F(RosMap, TrinaryCostsRoundTripThroughPgmAndPng) {
 
 TEST_F(RosMap, GeneralCostsRoundTripThroughRaw) {
   auto map = CostMap::create(16, 16, 0.1, Pose2{1.5, 2.5, 0.0}).value();
-  for (int i = 0; i < 256; ++i) map.mutableData()[static_cast<std::size_t>(i)] = static_cast<std::uint8_t>(i);
+  for (int i = 0; i < 256; ++i)
+    map.mutableData()[static_cast<std::size_t>(i)] = static_cast<std::uint8_t>(i);
   for (const char* image : {"all.pgm", "all.png"}) {
     ASSERT_TRUE(writeRosMap(map, dir_ / "all.yaml", image).ok());
     const std::string yaml = slurp(dir_ / "all.yaml");
@@ -335,12 +355,12 @@ TEST(RosMapShared, WarehouseHasThreeCentimetreCellsAndUnknownGrey) {
 
 TEST(RosMapShared, TurtlebotWillowAndLseFollowTheTrinaryRule) {
   SKIP_WITHOUT_SHARED_MAPS();
-  expectTrinary(kRos / "nav2_bringup" / "turtlebot3_world.yaml", kRos / "nav2_bringup" / "turtlebot3_world.pgm",
-                0.65, 0.196);
+  expectTrinary(kRos / "nav2_bringup" / "turtlebot3_world.yaml",
+                kRos / "nav2_bringup" / "turtlebot3_world.pgm", 0.65, 0.196);
   expectTrinary(kRos / "navigation_stage_willow" / "willow-full.yaml",
                 kRos / "navigation_stage_willow" / "willow-full.pgm", 0.65, 0.196);
-  expectTrinary(kRos / "roomba_stage_lse_arena" / "lse_arena.yaml", kRos / "roomba_stage_lse_arena" / "lse_arena.pgm",
-                0.65, 0.196);
+  expectTrinary(kRos / "roomba_stage_lse_arena" / "lse_arena.yaml",
+                kRos / "roomba_stage_lse_arena" / "lse_arena.pgm", 0.65, 0.196);
   auto tb = readRosMap(kRos / "nav2_bringup" / "turtlebot3_world.yaml");
   ASSERT_TRUE(tb.ok());
   EXPECT_EQ(tb->origin(), (Pose2{-10.0, -10.0, 0.0}));

@@ -20,14 +20,16 @@ struct RgbaImage {
 };
 
 [[nodiscard]] Result<std::vector<std::uint8_t>> encodePng(const RgbaImage& image);
-[[nodiscard]] Result<RgbaImage> decodePng(std::span<const std::uint8_t> bytes, const std::string& sourceName);
+[[nodiscard]] Result<RgbaImage> decodePng(std::span<const std::uint8_t> bytes,
+                                          const std::string& sourceName);
 [[nodiscard]] Result<void> writePngFile(const RgbaImage& image, const std::filesystem::path& file);
 
 // An 8-bit single-channel (grey) PNG: width * height bytes, top row first. Map images are written
 // this way because ROS map_server averages an alpha channel into the grey value in trinary mode.
 [[nodiscard]] Result<std::vector<std::uint8_t>> encodeGrayPng(int width, int height,
-                                                            std::span<const std::uint8_t> pixels);
+                                                              std::span<const std::uint8_t> pixels);
 // Writes bytes to a file (binary, truncating); the error names the file.
-[[nodiscard]] Result<void> writeBytesFile(std::span<const std::uint8_t> bytes, const std::filesystem::path& file);
+[[nodiscard]] Result<void> writeBytesFile(std::span<const std::uint8_t> bytes,
+                                          const std::filesystem::path& file);
 
 }  // namespace hyposcope

@@ -20,7 +20,8 @@ Result<std::vector<std::uint8_t>> readAllBytes(const std::filesystem::path& file
   }
   std::ifstream is(file, std::ios::binary);
   if (!is) return makeError(ErrorKind::Io, file.string() + ": cannot open for reading");
-  std::vector<std::uint8_t> bytes((std::istreambuf_iterator<char>(is)), std::istreambuf_iterator<char>());
+  std::vector<std::uint8_t> bytes((std::istreambuf_iterator<char>(is)),
+                                  std::istreambuf_iterator<char>());
   if (is.bad()) return makeError(ErrorKind::Io, file.string() + ": read failed");
   return bytes;
 }
@@ -81,22 +82,26 @@ Result<GrayImage> parsePgm(const std::vector<std::uint8_t>& bytes, const std::st
   bool overflow = false;
   const std::int64_t sideCap = std::int64_t{1} << 40;
   if (!scan.number(sideCap, width, overflow) || !scan.number(sideCap, height, overflow)) {
-    return makeError(ErrorKind::Parse, name + ": bad PGM header: expected 'P2' or 'P5', then width and height "
-                                              "as decimal numbers");
+    return makeError(ErrorKind::Parse,
+                     name +
+                         ": bad PGM header: expected 'P2' or 'P5', then width and height "
+                         "as decimal numbers");
   }
   if (!scan.number(65535, maxval, overflow) || overflow || maxval < 1) {
-    return makeError(ErrorKind::Parse, name + ": bad PGM header: expected maxval in 1..65535 after " +
+    return makeError(ErrorKind::Parse, name +
+                                           ": bad PGM header: expected maxval in 1..65535 after " +
                                            std::to_string(width) + "x" + std::to_string(height));
   }
   if (width <= 0 || height <= 0) {
-    return makeError(ErrorKind::Invalid, name + ": PGM of " + std::to_string(width) + "x" + std::to_string(height) +
-                                             " pixels: expected at least one pixel in each direction");
+    return makeError(ErrorKind::Invalid,
+                     name + ": PGM of " + std::to_string(width) + "x" + std::to_string(height) +
+                         " pixels: expected at least one pixel in each direction");
   }
   if (width > kMaxMapSide || height > kMaxMapSide || width * height > kMaxMapCells) {
-    return makeError(ErrorKind::TooLarge, name + ": PGM of " + std::to_string(width) + "x" +
-                                              std::to_string(height) + " pixels exceeds the limit (" +
-                                              std::to_string(kMaxMapSide) + " per side, " +
-                                              std::to_string(kMaxMapCells) + " pixels)");
+    return makeError(ErrorKind::TooLarge,
+                     name + ": PGM of " + std::to_string(width) + "x" + std::to_string(height) +
+                         " pixels exceeds the limit (" + std::to_string(kMaxMapSide) +
+                         " per side, " + std::to_string(kMaxMapCells) + " pixels)");
   }
   const std::size_t count = static_cast<std::size_t>(width * height);
   GrayImage img;
@@ -105,24 +110,28 @@ Result<GrayImage> parsePgm(const std::vector<std::uint8_t>& bytes, const std::st
   if (!plain) {
     // Exactly one whitespace byte separates maxval from the raster.
     if (scan.atEnd() || !std::isspace(bytes[scan.pos()])) {
-      return makeError(ErrorKind::Parse, name + ": bad PGM header: expected one whitespace byte after maxval");
+      return makeError(ErrorKind::Parse,
+                       name + ": bad PGM header: expected one whitespace byte after maxval");
     }
     scan.advance();
     const std::size_t bytesPerSample = maxval < 256 ? 1 : 2;
     const std::size_t need = count * bytesPerSample;
     const std::size_t have = bytes.size() - scan.pos();
     if (have < need) {
-      return makeError(ErrorKind::Parse, name + ": truncated PGM: expected " + std::to_string(need) +
-                                             " bytes of pixel data for " + std::to_string(width) + "x" +
-                                             std::to_string(height) + ", found " + std::to_string(have));
+      return makeError(ErrorKind::Parse, name + ": truncated PGM: expected " +
+                                             std::to_string(need) + " bytes of pixel data for " +
+                                             std::to_string(width) + "x" + std::to_string(height) +
+                                             ", found " + std::to_string(have));
     }
     img.pixels.resize(count);
     const std::uint8_t* p = bytes.data() + scan.pos();
     for (std::size_t i = 0; i < count; ++i) {
-      const std::int64_t v = bytesPerSample == 1 ? p[i] : (std::int64_t{p[2 * i]} << 8) | p[2 * i + 1];
+      const std::int64_t v =
+          bytesPerSample == 1 ? p[i] : (std::int64_t{p[2 * i]} << 8) | p[2 * i + 1];
       if (v > maxval) {
-        return makeError(ErrorKind::Parse, name + ": PGM pixel " + std::to_string(i) + " has value " +
-                                               std::to_string(v) + ", above maxval " + std::to_string(maxval));
+        return makeError(ErrorKind::Parse, name + ": PGM pixel " + std::to_string(i) +
+                                               " has value " + std::to_string(v) +
+                                               ", above maxval " + std::to_string(maxval));
       }
       img.pixels[i] = scaleTo8(v, maxval);
     }
@@ -133,14 +142,16 @@ Result<GrayImage> parsePgm(const std::vector<std::uint8_t>& bytes, const std::st
     std::int64_t v = 0;
     if (!scan.number(maxval, v, overflow)) {
       if (scan.atEnd()) {
-        return makeError(ErrorKind::Parse, name + ": truncated PGM: expected " + std::to_string(count) +
-                                               " pixel values, found " + std::to_string(i));
+        return makeError(ErrorKind::Parse, name + ": truncated PGM: expected " +
+                                               std::to_string(count) + " pixel values, found " +
+                                               std::to_string(i));
       }
-      return makeError(ErrorKind::Parse, name + ": PGM pixel " + std::to_string(i) + ": expected a decimal number");
+      return makeError(ErrorKind::Parse,
+                       name + ": PGM pixel " + std::to_string(i) + ": expected a decimal number");
     }
     if (overflow) {
-      return makeError(ErrorKind::Parse, name + ": PGM pixel " + std::to_string(i) + " is above maxval " +
-                                             std::to_string(maxval));
+      return makeError(ErrorKind::Parse, name + ": PGM pixel " + std::to_string(i) +
+                                             " is above maxval " + std::to_string(maxval));
     }
     img.pixels[i] = scaleTo8(v, maxval);
   }
@@ -153,7 +164,8 @@ GrayImage rgbaToGray(const RgbaImage& rgba) {
   g.height = rgba.height;
   g.pixels.resize(static_cast<std::size_t>(rgba.width) * rgba.height);
   for (std::size_t i = 0; i < g.pixels.size(); ++i) {
-    const unsigned sum = unsigned{rgba.pixels[4 * i]} + rgba.pixels[4 * i + 1] + rgba.pixels[4 * i + 2];
+    const unsigned sum =
+        unsigned{rgba.pixels[4 * i]} + rgba.pixels[4 * i + 1] + rgba.pixels[4 * i + 2];
     g.pixels[i] = static_cast<std::uint8_t>((sum + 1) / 3);  // mean of R, G, B rounded to nearest
   }
   return g;
@@ -161,11 +173,13 @@ GrayImage rgbaToGray(const RgbaImage& rgba) {
 
 Result<void> checkImage(const GrayImage& image, const std::filesystem::path& file) {
   if (image.width <= 0 || image.height <= 0 ||
-      image.pixels.size() != static_cast<std::size_t>(image.width) * static_cast<std::size_t>(image.height)) {
-    return makeError(ErrorKind::Invalid, file.string() + ": image of " + std::to_string(image.width) + "x" +
-                                             std::to_string(image.height) + " with " +
-                                             std::to_string(image.pixels.size()) +
-                                             " pixels: expected at least 1x1 and width*height pixels");
+      image.pixels.size() !=
+          static_cast<std::size_t>(image.width) * static_cast<std::size_t>(image.height)) {
+    return makeError(ErrorKind::Invalid,
+                     file.string() + ": image of " + std::to_string(image.width) + "x" +
+                         std::to_string(image.height) + " with " +
+                         std::to_string(image.pixels.size()) +
+                         " pixels: expected at least 1x1 and width*height pixels");
   }
   if (image.width > kMaxMapSide || image.height > kMaxMapSide ||
       static_cast<std::int64_t>(image.width) * image.height > kMaxMapCells) {
@@ -188,15 +202,18 @@ Result<GrayImage> readImage(const std::filesystem::path& file) {
   }
   if (b.size() >= 2 && b[0] == 'P' && (b[1] == '2' || b[1] == '5')) return parsePgm(b, name);
   if (b.size() >= 2 && b[0] == 'P' && b[1] >= '1' && b[1] <= '7') {
-    return makeError(ErrorKind::Unsupported, name + ": Netpbm type P" + std::string(1, static_cast<char>(b[1])) +
-                                                 " is not supported (expected grey PGM P2 or P5, or PNG)");
+    return makeError(ErrorKind::Unsupported,
+                     name + ": Netpbm type P" + std::string(1, static_cast<char>(b[1])) +
+                         " is not supported (expected grey PGM P2 or P5, or PNG)");
   }
-  return makeError(ErrorKind::Parse, name + ": unknown image format (expected PGM 'P2'/'P5' or PNG magic bytes)");
+  return makeError(ErrorKind::Parse,
+                   name + ": unknown image format (expected PGM 'P2'/'P5' or PNG magic bytes)");
 }
 
 Result<void> writePgm(const GrayImage& image, const std::filesystem::path& file) {
   if (auto r = checkImage(image, file); !r.ok()) return r;
-  const std::string header = "P5\n" + std::to_string(image.width) + " " + std::to_string(image.height) + "\n255\n";
+  const std::string header =
+      "P5\n" + std::to_string(image.width) + " " + std::to_string(image.height) + "\n255\n";
   std::vector<std::uint8_t> bytes(header.begin(), header.end());
   bytes.insert(bytes.end(), image.pixels.begin(), image.pixels.end());
   return writeBytesFile(bytes, file);
@@ -205,7 +222,8 @@ Result<void> writePgm(const GrayImage& image, const std::filesystem::path& file)
 Result<void> writePng(const GrayImage& image, const std::filesystem::path& file) {
   if (auto r = checkImage(image, file); !r.ok()) return r;
   auto encoded = encodeGrayPng(image.width, image.height, image.pixels);
-  if (!encoded.ok()) return makeError(encoded.error().kind, file.string() + ": " + encoded.error().message);
+  if (!encoded.ok())
+    return makeError(encoded.error().kind, file.string() + ": " + encoded.error().message);
   return writeBytesFile(*encoded, file);
 }
 

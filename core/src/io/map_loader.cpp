@@ -9,11 +9,13 @@ namespace hyposcope {
 
 Result<CostMap> loadCostMap(const std::filesystem::path& file) {
   std::string ext = file.extension().string();
-  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
+  std::transform(ext.begin(), ext.end(), ext.begin(),
+                 [](unsigned char c) { return std::tolower(c); });
   if (ext == ".yaml" || ext == ".yml") return readRosMap(file);
   if (ext == ".map") return readMovingAiMap(file);
-  return makeError(ErrorKind::Unsupported, file.string() + ": unknown map extension '" + ext +
-                                               "' (expected .yaml or .yml for ROS map_server, .map for Moving AI)");
+  return makeError(ErrorKind::Unsupported,
+                   file.string() + ": unknown map extension '" + ext +
+                       "' (expected .yaml or .yml for ROS map_server, .map for Moving AI)");
 }
 
 }  // namespace hyposcope

@@ -42,7 +42,8 @@ struct ReadCursor {
 
 void readFromMemory(png_structp png, png_bytep out, png_size_t length) {
   auto* cursor = static_cast<ReadCursor*>(png_get_io_ptr(png));
-  if (cursor->size - cursor->pos < length) png_error(png, "unexpected end of data (truncated file)");
+  if (cursor->size - cursor->pos < length)
+    png_error(png, "unexpected end of data (truncated file)");
   std::memcpy(out, cursor->data + cursor->pos, length);
   cursor->pos += length;
 }
@@ -93,8 +94,10 @@ DecodeStatus decodeRows(png_structp png, png_infop info, ReadCursor& cursor, Dec
   if (colorType == PNG_COLOR_TYPE_PALETTE) png_set_palette_to_rgb(png);
   if (colorType == PNG_COLOR_TYPE_GRAY && bitDepth < 8) png_set_expand_gray_1_2_4_to_8(png);
   if (hasTrns) png_set_tRNS_to_alpha(png);
-  if (colorType == PNG_COLOR_TYPE_GRAY || colorType == PNG_COLOR_TYPE_GRAY_ALPHA) png_set_gray_to_rgb(png);
-  if ((colorType & PNG_COLOR_MASK_ALPHA) == 0 && !hasTrns) png_set_filler(png, 0xFF, PNG_FILLER_AFTER);
+  if (colorType == PNG_COLOR_TYPE_GRAY || colorType == PNG_COLOR_TYPE_GRAY_ALPHA)
+    png_set_gray_to_rgb(png);
+  if ((colorType & PNG_COLOR_MASK_ALPHA) == 0 && !hasTrns)
+    png_set_filler(png, 0xFF, PNG_FILLER_AFTER);
   png_set_interlace_handling(png);
   png_read_update_info(png, info);
   if (png_get_rowbytes(png, info) != static_cast<png_size_t>(buf.width) * 4) {
@@ -118,8 +121,9 @@ bool encodeRows(png_structp png, png_infop info, int width, int height, int colo
                 std::vector<png_bytep>& rows, std::vector<std::uint8_t>& out) {
   if (setjmp(png_jmpbuf(png))) return false;
   png_set_write_fn(png, &out, writeToVector, flushNothing);
-  png_set_IHDR(png, info, static_cast<png_uint_32>(width), static_cast<png_uint_32>(height), 8, colorType,
-               PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
+  png_set_IHDR(png, info, static_cast<png_uint_32>(width), static_cast<png_uint_32>(height), 8,
+               colorType, PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT,
+               PNG_FILTER_TYPE_DEFAULT);
   png_write_info(png, info);
   png_write_image(png, rows.data());
   png_write_end(png, nullptr);
@@ -131,21 +135,27 @@ Result<std::vector<std::uint8_t>> encodeChannels(int width, int height, int chan
                                                  std::span<const std::uint8_t> pixels) {
   if (width <= 0 || height <= 0) {
     return makeError(ErrorKind::Invalid, "PNG encode: image of " + std::to_string(width) + "x" +
-                                             std::to_string(height) + " pixels, expected at least 1x1");
+                                             std::to_string(height) +
+                                             " pixels, expected at least 1x1");
   }
-  if (width > kMaxMapSide || height > kMaxMapSide || static_cast<std::int64_t>(width) * height > kMaxMapCells) {
-    return makeError(ErrorKind::TooLarge, "PNG encode: " + std::to_string(width) + "x" + std::to_string(height) +
+  if (width > kMaxMapSide || height > kMaxMapSide ||
+      static_cast<std::int64_t>(width) * height > kMaxMapCells) {
+    return makeError(ErrorKind::TooLarge, "PNG encode: " + std::to_string(width) + "x" +
+                                              std::to_string(height) +
                                               " pixels exceeds the size limit");
   }
   const std::size_t rowBytes = static_cast<std::size_t>(width) * channels;
   const std::size_t expected = rowBytes * height;
   if (pixels.size() != expected) {
     return makeError(ErrorKind::Invalid, "PNG encode: " + std::to_string(pixels.size()) +
-                                             " bytes of pixels, expected " + std::to_string(expected));
+                                             " bytes of pixels, expected " +
+                                             std::to_string(expected));
   }
   PngErrorState state;
-  png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, &state, onPngError, onPngWarning);
-  if (png == nullptr) return makeError(ErrorKind::Io, "PNG encode: libpng could not allocate a write struct");
+  png_structp png =
+      png_create_write_struct(PNG_LIBPNG_VER_STRING, &state, onPngError, onPngWarning);
+  if (png == nullptr)
+    return makeError(ErrorKind::Io, "PNG encode: libpng could not allocate a write struct");
   png_infop info = png_create_info_struct(png);
   if (info == nullptr) {
     png_destroy_write_struct(&png, nullptr);
@@ -154,7 +164,8 @@ Result<std::vector<std::uint8_t>> encodeChannels(int width, int height, int chan
   std::vector<png_bytep> rows(static_cast<std::size_t>(height));
   for (int y = 0; y < height; ++y) {
     // libpng takes non-const row pointers but only reads them when writing.
-    rows[static_cast<std::size_t>(y)] = const_cast<png_bytep>(pixels.data() + static_cast<std::size_t>(y) * rowBytes);
+    rows[static_cast<std::size_t>(y)] =
+        const_cast<png_bytep>(pixels.data() + static_cast<std::size_t>(y) * rowBytes);
   }
   std::vector<std::uint8_t> out;
   const int colorType = channels == 1 ? PNG_COLOR_TYPE_GRAY : PNG_COLOR_TYPE_RGBA;
@@ -170,13 +181,15 @@ Result<std::vector<std::uint8_t>> encodePng(const RgbaImage& image) {
   return encodeChannels(image.width, image.height, 4, image.pixels);
 }
 
-Result<std::vector<std::uint8_t>> encodeGrayPng(int width, int height, std::span<const std::uint8_t> pixels) {
+Result<std::vector<std::uint8_t>> encodeGrayPng(int width, int height,
+                                                std::span<const std::uint8_t> pixels) {
   return encodeChannels(width, height, 1, pixels);
 }
 
 Result<RgbaImage> decodePng(std::span<const std::uint8_t> bytes, const std::string& sourceName) {
   if (bytes.size() < kPngSignatureSize || png_sig_cmp(bytes.data(), 0, kPngSignatureSize) != 0) {
-    return makeError(ErrorKind::Parse, sourceName + ": not a PNG file (expected the 8-byte PNG signature)");
+    return makeError(ErrorKind::Parse,
+                     sourceName + ": not a PNG file (expected the 8-byte PNG signature)");
   }
   // The IHDR chunk must come first; check its size against the limits before libpng reads on
   // (png_read_info reads every chunk up to the first IDAT).
@@ -188,14 +201,16 @@ Result<RgbaImage> decodePng(std::span<const std::uint8_t> bytes, const std::stri
     const std::int64_t w = be32(16);
     const std::int64_t h = be32(20);
     if (w > kMaxMapSide || h > kMaxMapSide || w * h > kMaxMapCells) {
-      return makeError(ErrorKind::TooLarge, sourceName + ": PNG of " + std::to_string(w) + "x" + std::to_string(h) +
-                                                " pixels exceeds the limit (" + std::to_string(kMaxMapSide) +
-                                                " per side, " + std::to_string(kMaxMapCells) + " pixels)");
+      return makeError(ErrorKind::TooLarge, sourceName + ": PNG of " + std::to_string(w) + "x" +
+                                                std::to_string(h) + " pixels exceeds the limit (" +
+                                                std::to_string(kMaxMapSide) + " per side, " +
+                                                std::to_string(kMaxMapCells) + " pixels)");
     }
   }
   PngErrorState state;
   png_structp png = png_create_read_struct(PNG_LIBPNG_VER_STRING, &state, onPngError, onPngWarning);
-  if (png == nullptr) return makeError(ErrorKind::Io, sourceName + ": libpng could not allocate a read struct");
+  if (png == nullptr)
+    return makeError(ErrorKind::Io, sourceName + ": libpng could not allocate a read struct");
   png_infop info = png_create_info_struct(png);
   if (info == nullptr) {
     png_destroy_read_struct(&png, nullptr, nullptr);
@@ -209,8 +224,9 @@ Result<RgbaImage> decodePng(std::span<const std::uint8_t> bytes, const std::stri
     case DecodeStatus::Ok:
       return std::move(buf.image);
     case DecodeStatus::TooLarge:
-      return makeError(ErrorKind::TooLarge, sourceName + ": PNG of " + std::to_string(buf.width) + "x" +
-                                                std::to_string(buf.height) + " pixels exceeds the limit (" +
+      return makeError(ErrorKind::TooLarge, sourceName + ": PNG of " + std::to_string(buf.width) +
+                                                "x" + std::to_string(buf.height) +
+                                                " pixels exceeds the limit (" +
                                                 std::to_string(kMaxMapSide) + " per side, " +
                                                 std::to_string(kMaxMapCells) + " pixels)");
     case DecodeStatus::LibpngError:
@@ -219,7 +235,8 @@ Result<RgbaImage> decodePng(std::span<const std::uint8_t> bytes, const std::stri
   return makeError(ErrorKind::Corrupt, sourceName + ": damaged PNG: " + state.message);
 }
 
-Result<void> writeBytesFile(std::span<const std::uint8_t> bytes, const std::filesystem::path& file) {
+Result<void> writeBytesFile(std::span<const std::uint8_t> bytes,
+                            const std::filesystem::path& file) {
   std::ofstream os(file, std::ios::binary | std::ios::trunc);
   if (!os) return makeError(ErrorKind::Io, file.string() + ": cannot open for writing");
   os.write(reinterpret_cast<const char*>(bytes.data()), static_cast<std::streamsize>(bytes.size()));
@@ -230,7 +247,8 @@ Result<void> writeBytesFile(std::span<const std::uint8_t> bytes, const std::file
 
 Result<void> writePngFile(const RgbaImage& image, const std::filesystem::path& file) {
   auto encoded = encodePng(image);
-  if (!encoded.ok()) return makeError(encoded.error().kind, file.string() + ": " + encoded.error().message);
+  if (!encoded.ok())
+    return makeError(encoded.error().kind, file.string() + ": " + encoded.error().message);
   return writeBytesFile(*encoded, file);
 }
 

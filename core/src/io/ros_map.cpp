@@ -80,8 +80,9 @@ struct RawYaml {
 };
 
 Result<RawYaml> parseYaml(const std::string& text, const std::string& source) {
-  static const std::set<std::string> kKnown = {"image",         "resolution", "origin", "negate", "occupied_thresh",
-                                               "free_thresh",   "mode",       kRawCostsKey};
+  static const std::set<std::string> kKnown = {"image",  "resolution",      "origin",
+                                               "negate", "occupied_thresh", "free_thresh",
+                                               "mode",   kRawCostsKey};
   RawYaml out;
   std::set<std::string> seen;
   std::istringstream is(text);
@@ -96,35 +97,43 @@ Result<RawYaml> parseYaml(const std::string& text, const std::string& source) {
                        "nested YAML is not supported (expected flat 'key: value' lines)");
     }
     const auto colon = line.find(':');
-    if (colon == std::string::npos) return yamlError(ErrorKind::Parse, source, lineNo, "expected 'key: value'");
+    if (colon == std::string::npos)
+      return yamlError(ErrorKind::Parse, source, lineNo, "expected 'key: value'");
     const std::string key = trim(line.substr(0, colon));
     const std::string value = trim(line.substr(colon + 1));
     if (kKnown.count(key) == 0) {
       return yamlError(ErrorKind::Invalid, source, lineNo,
-                       "unknown key '" + key + "' (expected image, resolution, origin, negate, occupied_thresh, "
-                       "free_thresh, mode)");
+                       "unknown key '" + key +
+                           "' (expected image, resolution, origin, negate, occupied_thresh, "
+                           "free_thresh, mode)");
     }
-    if (!seen.insert(key).second) return yamlError(ErrorKind::Invalid, source, lineNo, "duplicate key '" + key + "'");
+    if (!seen.insert(key).second)
+      return yamlError(ErrorKind::Invalid, source, lineNo, "duplicate key '" + key + "'");
     bool quotedOk = true;
     const std::string v = unquote(value, quotedOk);
-    if (!quotedOk) return yamlError(ErrorKind::Parse, source, lineNo, key + ": unterminated quoted string");
+    if (!quotedOk)
+      return yamlError(ErrorKind::Parse, source, lineNo, key + ": unterminated quoted string");
     auto number = [&](double& dst) -> Result<void> {
       if (!parseDouble(v, dst) || !std::isfinite(dst)) {
-        return yamlError(ErrorKind::Invalid, source, lineNo, key + ": expected a finite number, got '" + v + "'");
+        return yamlError(ErrorKind::Invalid, source, lineNo,
+                         key + ": expected a finite number, got '" + v + "'");
       }
       return {};
     };
     if (key == "image") {
-      if (v.empty()) return yamlError(ErrorKind::Invalid, source, lineNo, "image: expected a file name");
+      if (v.empty())
+        return yamlError(ErrorKind::Invalid, source, lineNo, "image: expected a file name");
       out.meta.image = v;
     } else if (key == "resolution") {
       if (auto r = number(out.meta.resolution); !r.ok()) return r.error();
       if (out.meta.resolution <= 0.0) {
-        return yamlError(ErrorKind::Invalid, source, lineNo, "resolution: expected a value > 0 (m/cell), got " + v);
+        return yamlError(ErrorKind::Invalid, source, lineNo,
+                         "resolution: expected a value > 0 (m/cell), got " + v);
       }
     } else if (key == "origin") {
       if (v.size() < 2 || v.front() != '[' || v.back() != ']') {
-        return yamlError(ErrorKind::Parse, source, lineNo, "origin: expected [x, y, yaw], got '" + v + "'");
+        return yamlError(ErrorKind::Parse, source, lineNo,
+                         "origin: expected [x, y, yaw], got '" + v + "'");
       }
       std::vector<double> parts;
       std::stringstream ss(v.substr(1, v.size() - 2));
@@ -138,8 +147,9 @@ Result<RawYaml> parseYaml(const std::string& text, const std::string& source) {
         parts.push_back(d);
       }
       if (parts.size() != 3) {
-        return yamlError(ErrorKind::Invalid, source, lineNo,
-                         "origin: expected three numbers [x, y, yaw], got " + std::to_string(parts.size()));
+        return yamlError(
+            ErrorKind::Invalid, source, lineNo,
+            "origin: expected three numbers [x, y, yaw], got " + std::to_string(parts.size()));
       }
       out.meta.origin = Pose2{parts[0], parts[1], parts[2]};
     } else if (key == "negate" || key == kRawCostsKey) {
@@ -149,7 +159,8 @@ Result<RawYaml> parseYaml(const std::string& text, const std::string& source) {
       } else if (v == "1" || v == "true") {
         flag = true;
       } else {
-        return yamlError(ErrorKind::Invalid, source, lineNo, key + ": expected 0, 1, true or false, got '" + v + "'");
+        return yamlError(ErrorKind::Invalid, source, lineNo,
+                         key + ": expected 0, 1, true or false, got '" + v + "'");
       }
       (key == "negate" ? out.meta.negate : out.rawCosts) = flag;
     } else if (key == "occupied_thresh") {
@@ -164,7 +175,8 @@ Result<RawYaml> parseYaml(const std::string& text, const std::string& source) {
       } else if (v == "raw") {
         out.meta.mode = RosMapMode::Raw;
       } else {
-        return yamlError(ErrorKind::Invalid, source, lineNo, "mode: expected trinary, scale or raw, got '" + v + "'");
+        return yamlError(ErrorKind::Invalid, source, lineNo,
+                         "mode: expected trinary, scale or raw, got '" + v + "'");
       }
     }
   }
@@ -175,12 +187,14 @@ Result<RawYaml> parseYaml(const std::string& text, const std::string& source) {
   }
   const auto& m = out.meta;
   if (m.freeThresh < 0.0 || m.occupiedThresh > 1.0 || !(m.freeThresh < m.occupiedThresh)) {
-    return makeError(ErrorKind::Invalid, source + ": thresholds free_thresh " + formatDouble(m.freeThresh) +
-                                             ", occupied_thresh " + formatDouble(m.occupiedThresh) +
+    return makeError(ErrorKind::Invalid, source + ": thresholds free_thresh " +
+                                             formatDouble(m.freeThresh) + ", occupied_thresh " +
+                                             formatDouble(m.occupiedThresh) +
                                              ": expected 0 <= free_thresh < occupied_thresh <= 1");
   }
   if (out.rawCosts && m.mode != RosMapMode::Raw) {
-    return makeError(ErrorKind::Invalid, source + ": " + kRawCostsKey + " is only meaningful with mode: raw");
+    return makeError(ErrorKind::Invalid,
+                     source + ": " + kRawCostsKey + " is only meaningful with mode: raw");
   }
   return out;
 }
@@ -189,10 +203,10 @@ Result<RawYaml> parseYaml(const std::string& text, const std::string& source) {
 struct MapImage {
   int width = 0;
   int height = 0;
-  int channels = 1;        // 1 grey (PGM, or a PNG without alpha averaged to grey), 3 RGB, 4 with alpha
-  bool hasAlpha = false;   // PNG colour type grey+alpha or RGBA
-  RgbaImage rgba;          // when the source is a PNG
-  GrayImage gray;          // when the source is a PGM
+  int channels = 1;  // 1 grey (PGM, or a PNG without alpha averaged to grey), 3 RGB, 4 with alpha
+  bool hasAlpha = false;  // PNG colour type grey+alpha or RGBA
+  RgbaImage rgba;         // when the source is a PNG
+  GrayImage gray;         // when the source is a PGM
 };
 
 Result<MapImage> loadMapImage(const std::filesystem::path& file) {
@@ -205,7 +219,8 @@ Result<MapImage> loadMapImage(const std::filesystem::path& file) {
   if (got >= 8 && head[0] == 0x89 && head[1] == 'P' && head[2] == 'N' && head[3] == 'G') {
     is.seekg(0);
     is.clear();
-    std::vector<std::uint8_t> bytes((std::istreambuf_iterator<char>(is)), std::istreambuf_iterator<char>());
+    std::vector<std::uint8_t> bytes((std::istreambuf_iterator<char>(is)),
+                                    std::istreambuf_iterator<char>());
     auto rgba = decodePng(bytes, file.string());
     if (!rgba.ok()) return rgba.error();
     const int colorType = got >= 26 ? head[25] : 0;  // IHDR colour type
@@ -274,7 +289,8 @@ Result<CostMap> readRosMap(const std::filesystem::path& yamlFile) {
   auto image = loadMapImage(imagePath);
   if (!image.ok()) return image.error();
   auto created = CostMap::create(image->width, image->height, meta.resolution, meta.origin);
-  if (!created.ok()) return makeError(created.error().kind, source + ": " + created.error().message);
+  if (!created.ok())
+    return makeError(created.error().kind, source + ": " + created.error().message);
   CostMap map = std::move(created).value();
   auto& cells = map.mutableData();
   const int w = image->width;
@@ -294,10 +310,11 @@ Result<CostMap> readRosMap(const std::filesystem::path& yamlFile) {
         } else if (v <= 100) {
           cost = occupancyValueToCost(v);
         } else if (v != 255) {
-          return makeError(ErrorKind::Invalid, source + ": mode raw, pixel (" + std::to_string(x) + ", " +
-                                                   std::to_string(j) + ") of " + imagePath.string() + " is " +
-                                                   std::to_string(v) +
-                                                   ": expected 0..100 (occupancy) or 255 (unknown)");
+          return makeError(ErrorKind::Invalid,
+                           source + ": mode raw, pixel (" + std::to_string(x) + ", " +
+                               std::to_string(j) + ") of " + imagePath.string() + " is " +
+                               std::to_string(v) +
+                               ": expected 0..100 (occupancy) or 255 (unknown)");
         }
       } else {
         const double occ = (255.0 - mean) / 255.0;
@@ -318,11 +335,14 @@ Result<CostMap> readRosMap(const std::filesystem::path& yamlFile) {
   return map;
 }
 
-Result<void> writeRosMap(const CostMap& map, const std::filesystem::path& yamlFile, const std::string& imageFileName) {
-  if (map.empty()) return makeError(ErrorKind::Invalid, yamlFile.string() + ": cannot write an empty map");
+Result<void> writeRosMap(const CostMap& map, const std::filesystem::path& yamlFile,
+                         const std::string& imageFileName) {
+  if (map.empty())
+    return makeError(ErrorKind::Invalid, yamlFile.string() + ": cannot write an empty map");
   if (imageFileName.empty() || imageFileName.find_first_of("\"'\n\r#") != std::string::npos) {
-    return makeError(ErrorKind::Invalid, yamlFile.string() + ": image name '" + imageFileName +
-                                             "': expected a non-empty name without quotes, '#' or line breaks");
+    return makeError(ErrorKind::Invalid,
+                     yamlFile.string() + ": image name '" + imageFileName +
+                         "': expected a non-empty name without quotes, '#' or line breaks");
   }
   const std::string ext = std::filesystem::path(imageFileName).extension().string();
   if (ext != ".pgm" && ext != ".png") {
@@ -357,7 +377,8 @@ Result<void> writeRosMap(const CostMap& map, const std::filesystem::path& yamlFi
   y << "origin: [" << formatDouble(map.origin().x) << ", " << formatDouble(map.origin().y) << ", "
     << formatDouble(map.origin().yaw) << "]\n";
   y << "negate: 0\noccupied_thresh: 0.65\nfree_thresh: 0.196\n";
-  if (!trinary) y << kRawCostsKey << ": 1  # pixel values are hyposcope costs 0..255, not occupancy 0..100\n";
+  if (!trinary)
+    y << kRawCostsKey << ": 1  # pixel values are hyposcope costs 0..255, not occupancy 0..100\n";
   std::ofstream os(yamlFile, std::ios::binary | std::ios::trunc);
   if (!os) return makeError(ErrorKind::Io, yamlFile.string() + ": cannot open for writing");
   os << y.str();
