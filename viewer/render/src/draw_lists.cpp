@@ -33,6 +33,29 @@ void appendPolylines(const PolylineLayer& layer, const ViewTransform& t, std::ve
   }
 }
 
+void expandSegments(const std::vector<SegmentInstance>& segs, std::vector<LineVertex>& out) {
+  out.resize(segs.size() * 4);
+  LineVertex* v = out.data();
+  for (const SegmentInstance& s : segs) {
+    float dx = s.x1 - s.x0, dy = s.y1 - s.y0;
+    const float len = std::sqrt(dx * dx + dy * dy);
+    if (len > 1e-4f) {
+      dx /= len;
+      dy /= len;
+    } else {
+      dx = 1.0f;
+      dy = 0.0f;
+    }
+    const float hw = s.halfWidth;
+    const float nx = -dy * hw, ny = dx * hw, ex = dx * hw, ey = dy * hw;
+    const float a = s.dist0 - hw, b = s.dist0 + len + hw;
+    *v++ = {s.x0 - ex - nx, s.y0 - ey - ny, a, s.color};
+    *v++ = {s.x0 - ex + nx, s.y0 - ey + ny, a, s.color};
+    *v++ = {s.x1 + ex - nx, s.y1 + ey - ny, b, s.color};
+    *v++ = {s.x1 + ex + nx, s.y1 + ey + ny, b, s.color};
+  }
+}
+
 void appendMarker(std::array<double, 2> c, const Marker& m, std::vector<MarkerInstance>& out) {
   const bool outlined = m.outlineWidthPx > 0.0f && m.outline.a > 0;
   out.push_back({static_cast<float>(c[0]), static_cast<float>(c[1]), std::max(m.radiusPx, 0.5f),

@@ -14,8 +14,8 @@ namespace hyposcope::render {
 using Rgba8 = std::array<std::uint8_t, 4>;
 [[nodiscard]] inline Rgba8 rgba8(Rgba c) { return {c.r, c.g, c.b, c.a}; }
 
-// One thick segment, expanded to a quad by the vertex shader (square caps of half the width, so
-// consecutive segments of a polyline overlap at their joints instead of leaving notches).
+// One thick segment, expanded to a quad on the CPU by expandSegments (square caps of half the
+// width, so consecutive segments of a polyline overlap at their joints instead of leaving notches).
 struct SegmentInstance {
   float x0, y0, x1, y1;
   float dist0;      // pixel length of the polyline before this segment (dash phase)
@@ -23,6 +23,21 @@ struct SegmentInstance {
   Rgba8 color;
 };
 static_assert(sizeof(SegmentInstance) == 28);
+
+// A corner of an expanded segment quad; four per segment, drawn as two indexed triangles.
+struct LineVertex {
+  float x, y;
+  float dist;  // pixel distance along the polyline, for dashes
+  Rgba8 color;
+};
+static_assert(sizeof(LineVertex) == 16);
+
+// Four vertices per segment, in the order (p0 - n, p0 + n, p1 - n, p1 + n), extended by half the
+// width at both ends. The quad of segment k is triangles (4k, 4k+1, 4k+2) and (4k+2, 4k+1, 4k+3).
+// Expanding here keeps the line shader trivial and identical on every driver (no geometry
+// shader, no instancing). Measured on llvmpipe, instanced quads were no faster: a million
+// segments cost about 4 s at 1024x1024 either way, spent in rasterisation, not in vertex work.
+void expandSegments(const std::vector<SegmentInstance>& segs, std::vector<LineVertex>& out);
 
 // A marker quad; the fragment shader evaluates the shape's signed distance (antialiased edge).
 struct MarkerInstance {

@@ -1,6 +1,8 @@
 #include "hyposcope/render/renderer.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <variant>
 #include <vector>
 
@@ -67,12 +69,14 @@ struct Renderer::Impl {
   GLuint segProg = 0, markerProg = 0, triProg = 0, imageProg = 0, glyphProg = 0;
   GLint segFb = -1, segDash = -1, markerFb = -1, triFb = -1, imageFb = -1, imageTex = -1, glyphFb = -1, glyphAtlas = -1;
   GLuint segVao = 0, markerVao = 0, triVao = 0, imageVao = 0, glyphVao = 0;
-  GLuint segCorners = 0, markerCorners = 0, glyphCorners = 0;
+  GLuint segIndices = 0, markerCorners = 0, glyphCorners = 0;
   GLuint segVbo = 0, markerVbo = 0, triVbo = 0, imageVbo = 0, glyphVbo = 0;
   GLuint fontTexture = 0;
   std::vector<CachedTexture> textures;
   // Scratch arrays, reused across layers and frames.
   std::vector<SegmentInstance> segs;
+  std::vector<LineVertex> lineVertices;
+  std::size_t indexedSegments = 0;  // quads the index buffer covers
   std::vector<MarkerInstance> markers;
   std::vector<TriVertex> tris;
   std::vector<GlyphInstance> glyphs;
@@ -82,7 +86,7 @@ struct Renderer::Impl {
       if (p) glDeleteProgram(p);
     const GLuint vaos[] = {segVao, markerVao, triVao, imageVao, glyphVao};
     glDeleteVertexArrays(5, vaos);
-    const GLuint bufs[] = {segCorners, markerCorners, glyphCorners, segVbo, markerVbo, triVbo, imageVbo, glyphVbo};
+    const GLuint bufs[] = {segIndices, markerCorners, glyphCorners, segVbo, markerVbo, triVbo, imageVbo, glyphVbo};
     glDeleteBuffers(8, bufs);
     if (fontTexture) glDeleteTextures(1, &fontTexture);
     for (const CachedTexture& t : textures) glDeleteTextures(1, &t.texture);
@@ -138,12 +142,12 @@ Result<void> Renderer::Impl::init() {
   segVbo = bufs[0], markerVbo = bufs[1], triVbo = bufs[2], imageVbo = bufs[3], glyphVbo = bufs[4];
 
   glBindVertexArray(segVao);
-  segCorners = staticBuffer({0, -1, 0, 1, 1, -1, 1, 1});
-  floatAttrib(0, 2, 0, 0, false);
+  glGenBuffers(1, &segIndices);
+  glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, segIndices);  // recorded in the VAO
   glBindBuffer(GL_ARRAY_BUFFER, segVbo);
-  floatAttrib(1, 4, sizeof(SegmentInstance), 0, true);
-  floatAttrib(2, 2, sizeof(SegmentInstance), offsetof(SegmentInstance, dist0), true);
-  colorAttrib(3, sizeof(SegmentInstance), offsetof(SegmentInstance, color), true);
+  floatAttrib(0, 2, sizeof(LineVertex), 0, false);
+  floatAttrib(1, 1, sizeof(LineVertex), offsetof(LineVertex, dist), false);
+  colorAttrib(2, sizeof(LineVertex), offsetof(LineVertex, color), false);
 
   glBindVertexArray(markerVao);
   markerCorners = staticBuffer({-1, -1, 1, -1, -1, 1, 1, 1});
@@ -228,8 +232,21 @@ void Renderer::Impl::drawSegments(const Dash* dash) {
   glUseProgram(segProg);
   glUniform2f(segDash, dash ? dash->onPx : 0.0f, dash ? dash->offPx : 0.0f);
   glBindVertexArray(segVao);
-  upload(segVbo, segs);
-  glDrawArraysInstanced(GL_TRIANGLE_STRIP, 0, 4, static_cast<GLsizei>(segs.size()));
+  if (segs.size() > indexedSegments) {  // grow the shared quad index pattern (never shrinks)
+    const std::size_t n = std::max(segs.size(), 2 * indexedSegments);
+    std::vector<std::uint32_t> idx(n * 6);
+    for (std::size_t k = 0; k < n; ++k) {
+      const auto b = static_cast<std::uint32_t>(4 * k);
+      const std::uint32_t q[6] = {b, b + 1, b + 2, b + 2, b + 1, b + 3};
+      std::copy(q, q + 6, idx.begin() + static_cast<std::ptrdiff_t>(6 * k));
+    }
+    glBufferData(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLsizeiptr>(idx.size() * sizeof(std::uint32_t)), idx.data(),
+                 GL_STATIC_DRAW);
+    indexedSegments = n;
+  }
+  expandSegments(segs, lineVertices);
+  upload(segVbo, lineVertices);
+  glDrawElements(GL_TRIANGLES, static_cast<GLsizei>(segs.size() * 6), GL_UNSIGNED_INT, nullptr);
   stats.segments += segs.size();
   segs.clear();
 }

@@ -11,24 +11,15 @@ namespace hyposcope::render {
   "vec4 toNdc(vec2 p) { return vec4(p.x / uFramebuffer.x * 2.0 - 1.0, 1.0 - p.y / uFramebuffer.y * 2.0, 0.0, 1.0); }\n"
 
 const char* const kSegmentVs = "#version 330 core\n" HS_PIXEL_TO_NDC R"(
-layout(location = 0) in vec2 aCorner;   // x: 0 at p0, 1 at p1; y: -1 / +1 side
-layout(location = 1) in vec4 aSeg;      // p0.xy, p1.xy
-layout(location = 2) in vec2 aDistHalfWidth;
-layout(location = 3) in vec4 aColor;
+layout(location = 0) in vec2 aPos;   // already expanded to the quad's corner (draw_lists.cpp)
+layout(location = 1) in float aDist;
+layout(location = 2) in vec4 aColor;
 out vec4 vColor;
 out float vDist;
 void main() {
-  vec2 p0 = aSeg.xy, p1 = aSeg.zw;
-  vec2 d = p1 - p0;
-  float len = length(d);
-  vec2 dir = len > 1e-4 ? d / len : vec2(1.0, 0.0);
-  vec2 n = vec2(-dir.y, dir.x);
-  float hw = aDistHalfWidth.y;
-  float ext = (aCorner.x * 2.0 - 1.0) * hw;   // square caps
-  vec2 p = mix(p0, p1, aCorner.x) + dir * ext + n * (aCorner.y * hw);
-  vDist = aDistHalfWidth.x + aCorner.x * len + ext;
+  vDist = aDist;
   vColor = aColor;
-  gl_Position = toNdc(p);
+  gl_Position = toNdc(aPos);
 }
 )";
 
