@@ -54,13 +54,13 @@ inline std::vector<Event> allKindsEvents() {
   add(0, 3e-6, EdgeGenerated{123456, kNoNode, LatticeState{std::numeric_limits<std::int32_t>::min(),
                                                           std::numeric_limits<std::int32_t>::max(), 9, 255},
                              0xFFFF, 0b101, EdgeVerdict::TargetInvalid, -0.0});
-  add(0, 4e-6, NodeCostImproved{kNoNode - 1, kNoNode, inf, -inf, false});
+  add(0, 4e-6, NodeCostImproved{kNoNode - 1, kNoNode, inf, -inf, false, {1.5, inf}});
   add(0, 5e-6, GoalReached{42, std::numeric_limits<double>::denorm_min()});
   add(0, 6e-6, DivergenceFound{42, 2, kNoNode});
   add(0, 7e-6, RerouteStarted{7, 2, 40, kNoNode, std::numeric_limits<std::int64_t>::min(), 0.125});
   add(7, 8e-6, RerouteFinished{7, true, 12.5, std::numeric_limits<std::uint64_t>::max(),
                                {{1.5f, -2.25f, 3.0f, 0.5f}, {std::numeric_limits<float>::max(), -0.0f, 1e-40f, 4.0f}}});
-  add(0, 9e-6, GoalEdgeCostUpdated{42, {10.0, nan, 60.0}, 35.0});
+  add(0, 9e-6, GoalEdgeCostUpdated{42, {10.0, nan, 60.0}, 35.0, 43});
   add(0, 1e-5, GraphRevised{42, 40, 39, {41, 43, 0, kNoNode - 1}});
   add(0, 1.1e-5, SolutionImproved{35.0, 12.75, 2.5, {0, 5, 39, 42}});
   add(0, 1.2e-5, SearchFinished{FinishReason::Cancelled, 99999999999ull, 0.999, 1.0, true});
@@ -183,7 +183,7 @@ class SyntheticSearch {
     costs[1] = ok ? g * 1.1 : 60.0;
     double mean = 0;
     for (double c : costs) mean += c / static_cast<double>(costs.size());
-    emit(0, GoalEdgeCostUpdated{goal, costs, mean});
+    emit(0, GoalEdgeCostUpdated{goal, costs, mean, goal + 1});
     std::vector<NodeId> removed;
     for (int i = 0; i < 50; ++i) removed.push_back(goal / 2 + 1 + static_cast<NodeId>(rng_.below(std::max<NodeId>(1, goal / 2))));
     emit(0, GraphRevised{goal, goal / 2, goal / 2 - 1, removed});

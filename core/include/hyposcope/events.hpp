@@ -71,6 +71,7 @@ struct NodeCostImproved {
   double g = 0.0;
   double h = 0.0;
   bool inOpen = true;  // false: the node was closed and went to INCONS
+  std::vector<double> perHypothesis;  // multi-hypothesis modes: g in each hypothesis; empty otherwise
 };
 struct GoalReached {
   NodeId node = 0;
@@ -104,6 +105,9 @@ struct GoalEdgeCostUpdated {
   NodeId goalNode = 0;
   std::vector<double> perHypothesisCost;  // g of the goal in each hypothesis after rerouting
   double cost = 0.0;                      // their mean: the goal's new search cost
+  // The evaluated candidate: a new node (same state as goalNode, the goal-edge cost as g) put on
+  // OPEN; kNoNode when no trajectory valid in the primary ends here and the candidate is dropped.
+  NodeId candidate = kNoNode;
 };
 struct GraphRevised {
   NodeId goalNode = 0;

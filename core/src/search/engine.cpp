@@ -119,14 +119,19 @@ void Engine::updateCost(NodeId from, const EdgeEval& e, NodeId to, const std::ar
   m.evaluated = false;  // a new path into a goal node must be evaluated afresh
   m.goalRecord = -1;
   children_[from].push_back(to);
-  if (m.status == NodeStatus::Closed) {
-    // ARA*: a closed node that improves waits in INCONS until the next iteration.
+  if (m.status == NodeStatus::Closed && !m.isGoal) {
+    // ARA*: a closed node that improves waits in INCONS until the next iteration. Goal nodes are
+    // terminal (never expanded), so reopening one costs no re-expansion: it goes back on OPEN.
     m.status = NodeStatus::Incons;
     incons_.push_back(to);
   } else if (m.status != NodeStatus::Incons) {
     insertOpen(to);
   }
-  if (emitter_.on()) emitter_.emit(0, NodeCostImproved{to, from, m.g, m.h, m.status == NodeStatus::Open});
+  if (emitter_.on()) {
+    NodeCostImproved ev{to, from, m.g, m.h, m.status == NodeStatus::Open, {}};
+    if (multiHypothesis()) ev.perHypothesis.assign(m.gh.begin(), m.gh.begin() + static_cast<std::ptrdiff_t>(hyps_));
+    emitter_.emit(0, std::move(ev));
+  }
 }
 
 void Engine::expand(NodeId n) {

@@ -63,6 +63,12 @@ class Engine {
   void historyOf(std::size_t h, NodeId n, GoalRecord& record) const;
   RerouteResult reroute(std::size_t h, NodeId fromNode, const LatticeState& from,
                         std::optional<LatticeState> target, NodeId targetNode);
+  // Reroutes from the divergence point `chain[0]`; when the vehicle cannot get around from there
+  // (typically: too fast, too close to the obstacle, and the lattice has no reverse), retries from
+  // ancestors chain[k] at least one and two stopping-plus-turning distances further back.
+  // `chain` is the divergence node followed by its ancestors. Sets `usedFrom`.
+  RerouteResult rerouteWithBackoff(std::size_t h, const std::vector<NodeId>& chain, std::optional<LatticeState> target,
+                                   NodeId targetNode, NodeId& usedFrom);
 
   // PEH (peh.cpp): per-hypothesis costs of `to` along e with reroutes where e is invalid.
   std::array<double, kMaxHypotheses> perEdgeCosts(NodeId from, const EdgeEval& e, NodeId to,
@@ -86,6 +92,7 @@ class Engine {
   std::vector<GoalRecord> goalRecords_;
   std::vector<RerouteResult> segments_;  // PEH reroute segments, referenced by Node::hSegment
   std::unordered_map<std::uint64_t, std::int32_t> segmentCache_;  // (h, from, target) -> segment
+  std::unordered_map<std::uint64_t, RerouteResult> goalRerouteCache_;  // (h, from) -> reroute to the goal
   std::vector<EdgeEval> successors_;
   Node pehScratch_;
 

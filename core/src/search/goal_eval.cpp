@@ -55,6 +55,46 @@ RerouteResult Engine::reroute(std::size_t h, NodeId fromNode, const LatticeState
   return r;
 }
 
+RerouteResult Engine::rerouteWithBackoff(std::size_t h, const std::vector<NodeId>& chain,
+                                         std::optional<LatticeState> target, NodeId targetNode, NodeId& usedFrom) {
+  const VehicleParams& v = space_.vehicle();
+  const double speed = space_.speed(nodes_[chain.front()].state);
+  const double backoff = speed * speed / (2.0 * v.maxDeceleration) + v.minTurningRadius;
+  // Distance travelled back along the history to each element of the chain.
+  std::vector<double> back(chain.size(), 0.0);
+  for (std::size_t k = 1; k < chain.size(); ++k) {
+    const Pose2 a = space_.pose(nodes_[chain[k - 1]].state);
+    const Pose2 b = space_.pose(nodes_[chain[k]].state);
+    back[k] = back[k - 1] + std::hypot(a.x - b.x, a.y - b.y);
+  }
+  RerouteResult r;
+  std::size_t k = 0;
+  for (int attempt = 0; attempt < 3; ++attempt) {
+    if (attempt > 0) {
+      const double wanted = attempt * backoff;
+      const std::size_t prev = k;
+      while (k + 1 < chain.size() && back[k] < wanted) ++k;
+      if (k == prev) break;  // reached the start: nowhere further back to try
+    }
+    const NodeId from = chain[k];
+    usedFrom = from;
+    if (!target) {
+      const std::uint64_t key = (static_cast<std::uint64_t>(from) << 4) | h;
+      if (auto it = goalRerouteCache_.find(key); it != goalRerouteCache_.end()) {
+        r = it->second;
+      } else {
+        r = reroute(h, from, nodes_[from].state, std::nullopt, kNoNode);
+        goalRerouteCache_.emplace(key, r);
+      }
+    } else {
+      r = reroute(h, from, nodes_[from].state, target, targetNode);
+    }
+    r.fromNode = from;
+    if (r.success) break;
+  }
+  return r;
+}
+
 void Engine::acceptSolution(NodeId n) {
   Node& node = nodes_[n];
   GoalRecord record;
@@ -87,20 +127,9 @@ bool Engine::onGoalPopped(NodeId n) {
     acceptSolution(n);
     return true;
   }
+  // An unevaluated goal: evaluate it. The evaluated candidate goes back on OPEN as its own node
+  // (evaluateGoal); this lattice node stays closed and may still be reached by other paths.
   evaluateGoal(n);
-  const Node& node = nodes_[n];
-  const GoalRecord& rec = goalRecords_[static_cast<std::size_t>(node.goalRecord)];
-  if (!rec.primaryValid) {
-    // No trajectory valid in the primary hypothesis ends here: the candidate is dropped. The node
-    // may be reached again through another parent, and is evaluated afresh then.
-    Node& dropped = nodes_[n];
-    dropped.g = kInf;
-    dropped.status = NodeStatus::New;
-    dropped.evaluated = false;
-    dropped.goalRecord = -1;
-    return false;
-  }
-  if (mode_ != Mode::GEGRH || nodes_[n].status != NodeStatus::Open) insertOpen(n);  // Reinsert goal node into OPEN
   return false;
 }
 
@@ -138,16 +167,22 @@ void Engine::evaluateGoal(NodeId n) {
     const NodeId d = mode_ == Mode::PEH ? nodes_[n].hDivergence[h] : path[i - 1];
     if (mode_ != Mode::PEH) firstDivergence = std::min(firstDivergence, i - 1);
     if (emitter_.on()) emitter_.emit(0, DivergenceFound{n, static_cast<std::uint32_t>(h), d});
-    // Reroute from divergence point to goal.
-    RerouteResult r = reroute(h, d, nodes_[d].state, std::nullopt, kNoNode);
+    // Reroute from divergence point to goal (backing off along the history if it cannot).
+    std::vector<NodeId> chain;
+    for (NodeId c = d; c != kNoNode; c = mode_ == Mode::PEH ? nodes_[c].hParent[h] : nodes_[c].parent) {
+      chain.push_back(c);
+      if (chain.size() > nodes_.size()) break;
+    }
+    NodeId from = d;
+    RerouteResult r = rerouteWithBackoff(h, chain, std::nullopt, kNoNode, from);
     if (r.success) {
-      rec.cost[h] = nodes_[d].gh[h] + r.cost;
+      rec.cost[h] = nodes_[from].gh[h] + r.cost;
       rec.rerouted[h] = true;
       if (h == 0) {
         if (mode_ == Mode::PEH) {
-          historyOf(0, d, rec);
+          historyOf(0, from, rec);
         } else {
-          primaryTrajectoryOf(pathTo(d), rec);
+          primaryTrajectoryOf(pathTo(from), rec);
         }
         for (std::size_t k = 1; k < r.states.size(); ++k) rec.primaryStates.push_back(r.states[k]);
         rec.primaryTrajectory.insert(rec.primaryTrajectory.end(), r.trajectory.begin(), r.trajectory.end());
@@ -163,20 +198,35 @@ void Engine::evaluateGoal(NodeId n) {
   // Update goal-edge cost: the mean over hypotheses.
   double sum = 0.0;
   for (std::size_t h = 0; h < hyps_; ++h) sum += rec.cost[h];
-  Node& goal = nodes_[n];
-  goal.g = sum / static_cast<double>(hyps_);
-  for (std::size_t h = 0; h < hyps_; ++h) goal.gh[h] = rec.cost[h];
-  goal.evaluated = true;
-  goal.goalRecord = static_cast<std::int32_t>(goalRecords_.size());
-  if (emitter_.on()) {
-    emitter_.emit(0, GoalEdgeCostUpdated{n, std::vector<double>(rec.cost.begin(), rec.cost.begin() + hyps_), goal.g});
-  }
+  const double cost = sum / static_cast<double>(hyps_);
   const bool primaryValid = rec.primaryValid;
-  goalRecords_.push_back(std::move(rec));
+  std::vector<double> costs(rec.cost.begin(), rec.cost.begin() + static_cast<std::ptrdiff_t>(hyps_));
+  NodeId candidate = kNoNode;
+  if (primaryValid) {
+    // The evaluated candidate becomes a node of its own: the goal state reached along this path,
+    // with the goal-edge cost. The lattice node can then be reached by other paths independently.
+    Node c = nodes_[n];
+    c.g = cost;
+    c.h = 0.0;
+    for (std::size_t h = 0; h < hyps_; ++h) c.gh[h] = rec.cost[h];
+    c.evaluated = true;
+    c.goalRecord = static_cast<std::int32_t>(goalRecords_.size());
+    c.status = NodeStatus::New;
+    candidate = static_cast<NodeId>(nodes_.size());
+    nodes_.push_back(c);
+    children_.emplace_back();
+    children_[c.parent].push_back(candidate);
+    goalRecords_.push_back(std::move(rec));
+  }
+  // Otherwise no trajectory valid in the primary hypothesis ends here and the candidate is dropped.
+  if (emitter_.on()) emitter_.emit(0, GoalEdgeCostUpdated{n, std::move(costs), cost, candidate});
+  if (!primaryValid) return;
   // GEGRH: perform the graph revision step from the first divergence point of all hypotheses.
   // A divergence at the start node (index 0) cannot be revised: there is no parent to jump to.
-  if (mode_ == Mode::GEGRH && primaryValid && firstDivergence < path.size() && firstDivergence > 0) {
-    reviseGraph(n, path[firstDivergence]);
+  if (mode_ == Mode::GEGRH && firstDivergence < path.size() && firstDivergence > 0) {
+    reviseGraph(candidate, path[firstDivergence]);
+  } else {
+    insertOpen(candidate);  // Reinsert goal node into OPEN
   }
 }
 
@@ -196,11 +246,11 @@ void Engine::reviseGraph(NodeId goal, NodeId divergence) {
     for (NodeId c : children_[p]) {
       Node& child = nodes_[c];
       if (child.parent != p || c == goal || child.status == NodeStatus::Removed) continue;
+      if (child.evaluated) continue;  // an earlier candidate keeps its own composite edge
       open_.remove(c);
       child.status = NodeStatus::Removed;
       child.g = kInf;
-      child.gh.fill(kInf);
-      child.parent = kNoNode;
+      child.gh.fill(kInf);  // the parent pointer is kept: earlier candidates' paths run through it
       child.evaluated = false;
       child.goalRecord = -1;
       removed.push_back(c);

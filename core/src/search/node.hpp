@@ -47,6 +47,7 @@ struct RerouteResult {
   std::vector<TrajectoryPose> trajectory;
   std::uint64_t expansions = 0;
   ContextId context = 0;
+  NodeId fromNode = kNoNode;            // where it started (after any back-off)
 };
 
 // A goal node's evaluation: per hypothesis, its cost and the trajectory the hypothesis would drive.

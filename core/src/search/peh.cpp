@@ -10,8 +10,11 @@ namespace hyposcope::search {
 
 namespace {
 
+// Reroutes reach a target at any speed, so the speed is not part of the key.
 std::uint64_t segmentKey(std::size_t h, NodeId from, const LatticeState& target) {
-  std::uint64_t k = packState(target);
+  LatticeState t = target;
+  t.speed = 0;
+  std::uint64_t k = packState(t);
   k ^= (static_cast<std::uint64_t>(from) + 0x9e3779b97f4a7c15ULL) * 0xbf58476d1ce4e5b9ULL;
   return (k << 3) ^ (k >> 61) ^ h;
 }
@@ -42,15 +45,21 @@ std::array<double, kMaxHypotheses> Engine::perEdgeCosts(NodeId from, const EdgeE
     if (auto it = segmentCache_.find(k); it != segmentCache_.end()) {
       seg = it->second;
     } else {
-      RerouteResult r = reroute(h, start, nodes_[start].state, e.to, to);
+      std::vector<NodeId> chain;
+      for (NodeId c = start; c != kNoNode; c = nodes_[c].hParent[h]) {
+        chain.push_back(c);
+        if (chain.size() > nodes_.size()) break;
+      }
+      NodeId used = start;
+      RerouteResult r = rerouteWithBackoff(h, chain, e.to, to, used);
       seg = static_cast<std::int32_t>(segments_.size());
       segments_.push_back(std::move(r));
       segmentCache_.emplace(k, seg);
     }
     const RerouteResult& r = segments_[static_cast<std::size_t>(seg)];
     if (!r.success) continue;  // stays inconsistent; the goal evaluation settles it
-    gh[h] = nodes_[start].gh[h] + r.cost;
-    out.hParent[h] = start;
+    gh[h] = nodes_[r.fromNode].gh[h] + r.cost;
+    out.hParent[h] = r.fromNode;
     out.hSegment[h] = seg;
     out.hDivergence[h] = to;
     out.consistentMask |= 1u << h;

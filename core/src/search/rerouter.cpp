@@ -45,7 +45,12 @@ RerouteResult Rerouter::run(const RerouteRequest& req) {
     }
     return space_.heuristicIn(s, h);
   };
-  auto reached = [&](const LatticeState& s) { return req.target ? s == *req.target : space_.isGoal(s); };
+  // A target is reached at its position and heading, at any speed: demanding the exact speed too
+  // makes most reroutes fail on the acceleration limits alone (docs/algorithms.md).
+  auto reached = [&](const LatticeState& s) {
+    if (!req.target) return space_.isGoal(s);
+    return s.x == req.target->x && s.y == req.target->y && s.heading == req.target->heading;
+  };
 
   std::vector<SubNode> nodes;
   std::unordered_map<LatticeState, NodeId, LatticeStateHash> index;
@@ -103,7 +108,7 @@ RerouteResult Rerouter::run(const RerouteRequest& req) {
       sm.parent = n;
       sm.primitive = e.primitive;
       open.push(m, {sm.g + req.epsilon * sm.h, sm.h});
-      if (emitter_.on()) emitter_.emit(ctx, NodeCostImproved{m, n, sm.g, sm.h, true});
+      if (emitter_.on()) emitter_.emit(ctx, NodeCostImproved{m, n, sm.g, sm.h, true, {}});
     }
   }
 

@@ -87,6 +87,8 @@ void encodePayload(ByteWriter& w, const EventPayload& payload) {
             w.f64(p.g);
             w.f64(p.h);
             w.boolean(p.inOpen);
+            w.varint(p.perHypothesis.size());
+            for (double g : p.perHypothesis) w.f64(g);
           },
           [&](const GoalReached& p) {
             w.node(p.node);
@@ -123,6 +125,7 @@ void encodePayload(ByteWriter& w, const EventPayload& payload) {
             w.varint(p.perHypothesisCost.size());
             for (double c : p.perHypothesisCost) w.f64(c);
             w.f64(p.cost);
+            w.node(p.candidate);
           },
           [&](const GraphRevised& p) {
             w.node(p.goalNode);
@@ -185,6 +188,8 @@ void decode(ByteReader& r, NodeCostImproved& p) {
   p.g = r.f64();
   p.h = r.f64();
   p.inOpen = r.boolean();
+  p.perHypothesis.resize(r.count(8, "perHypothesis"));
+  for (double& g : p.perHypothesis) g = r.f64();
 }
 void decode(ByteReader& r, GoalReached& p) {
   p.node = r.node("node");
@@ -223,6 +228,7 @@ void decode(ByteReader& r, GoalEdgeCostUpdated& p) {
   p.perHypothesisCost.resize(n);
   for (double& c : p.perHypothesisCost) c = r.f64();
   p.cost = r.f64();
+  p.candidate = r.node("candidate");
 }
 void decode(ByteReader& r, GraphRevised& p) {
   p.goalNode = r.node("goalNode");

@@ -24,6 +24,11 @@ json num(double v) {
   if (std::isinf(v)) return v > 0 ? "Infinity" : "-Infinity";
   return v;
 }
+json costs(const std::vector<double>& v) {
+  json out = json::array();
+  for (double c : v) out.push_back(num(c));
+  return out;
+}
 json nodeJson(NodeId n) { return n == kNoNode ? json(nullptr) : json(n); }
 json stateJson(const LatticeState& s) { return {{"x", s.x}, {"y", s.y}, {"heading", s.heading}, {"speed", s.speed}}; }
 template <class T>
@@ -49,7 +54,7 @@ json payloadJson(const EventPayload& payload) {
           },
           [](const NodeCostImproved& p) -> json {
             return {{"node", nodeJson(p.node)}, {"parent", nodeJson(p.parent)}, {"g", num(p.g)}, {"h", num(p.h)},
-                    {"inOpen", p.inOpen}};
+                    {"inOpen", p.inOpen}, {"perHypothesis", costs(p.perHypothesis)}};
           },
           [](const GoalReached& p) -> json { return {{"node", nodeJson(p.node)}, {"g", num(p.g)}}; },
           [](const DivergenceFound& p) -> json {
@@ -72,7 +77,8 @@ json payloadJson(const EventPayload& payload) {
           [](const GoalEdgeCostUpdated& p) -> json {
             json costs = json::array();
             for (double c : p.perHypothesisCost) costs.push_back(num(c));
-            return {{"goalNode", nodeJson(p.goalNode)}, {"perHypothesisCost", std::move(costs)}, {"cost", num(p.cost)}};
+            return {{"goalNode", nodeJson(p.goalNode)}, {"perHypothesisCost", std::move(costs)}, {"cost", num(p.cost)},
+                    {"candidate", nodeJson(p.candidate)}};
           },
           [](const GraphRevised& p) -> json {
             return {{"goalNode", nodeJson(p.goalNode)}, {"divergenceNode", nodeJson(p.divergenceNode)},
@@ -237,6 +243,12 @@ void fromJson(Fields& f, NodeCostImproved& p) {
   p.g = f.f64("g");
   p.h = f.f64("h");
   p.inOpen = f.boolean("inOpen");
+  f.array("perHypothesis", [&](const json& e) {
+    const json wrapped{{"g", e}};
+    Fields one(wrapped, "perHypothesis[]");
+    p.perHypothesis.push_back(one.f64("g"));
+    f.absorb(one);
+  });
 }
 void fromJson(Fields& f, GoalReached& p) {
   p.node = f.node("node");
@@ -276,6 +288,7 @@ void fromJson(Fields& f, GoalEdgeCostUpdated& p) {
     f.absorb(one);
   });
   p.cost = f.f64("cost");
+  p.candidate = f.node("candidate");
 }
 void nodeArray(Fields& f, const char* key, std::vector<NodeId>& out) {
   f.array(key, [&](const json& e) {
