@@ -1,3 +1,4 @@
+#include "hyposcope/overloaded.hpp"
 #include "hyposcope/scene.hpp"
 
 #include <algorithm>
@@ -141,13 +142,6 @@ std::size_t PolylineLayer::segmentCount() const {
 // ---- Layers and panels ------------------------------------------------------------------------
 
 namespace {
-
-template <class... Fs>
-struct Overloaded : Fs... {
-  using Fs::operator()...;
-};
-template <class... Fs>
-Overloaded(Fs...) -> Overloaded<Fs...>;
 
 struct BoundsAccumulator {
   Bounds2 b{std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity(),

@@ -1,3 +1,4 @@
+#include "hyposcope/overloaded.hpp"
 #include "hyposcope/svg_writer.hpp"
 
 #include <algorithm>
@@ -47,13 +48,6 @@ std::string base64Encode(std::span<const std::uint8_t> bytes) {
 }
 
 namespace {
-
-template <class... Fs>
-struct Overloaded : Fs... {
-  using Fs::operator()...;
-};
-template <class... Fs>
-Overloaded(Fs...) -> Overloaded<Fs...>;
 
 // Appends numbers with at most 3 decimals and no trailing zeros: compact and exact enough for
 // pixel coordinates (a test compares them with the shared transform to 1e-3).

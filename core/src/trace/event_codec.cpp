@@ -1,5 +1,6 @@
 // Event records (docs/trace_format.md, "Event records"): kind byte, zigzag seq delta, context,
 // time, then the kind's fields in declaration order.
+#include "hyposcope/overloaded.hpp"
 #include <array>
 #include <bit>
 #include <cmath>
@@ -14,13 +15,6 @@ namespace {
 
 using trace_detail::ByteReader;
 using trace_detail::ByteWriter;
-
-template <class... Fs>
-struct Overloaded : Fs... {
-  using Fs::operator()...;
-};
-template <class... Fs>
-Overloaded(Fs...) -> Overloaded<Fs...>;
 
 // Enum values are stored as one byte and checked on decode against the last valid value.
 constexpr std::uint8_t kLastMode = static_cast<std::uint8_t>(Mode::GEGRH);

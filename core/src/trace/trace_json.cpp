@@ -1,5 +1,6 @@
 // Events to JSON and back. Encoders are one lambda per alternative (no catch-all); decoders are
 // one overload per alternative, selected by kind index, so a new kind fails to compile here.
+#include "hyposcope/overloaded.hpp"
 #include "hyposcope/trace_json.hpp"
 
 #include <array>
@@ -11,13 +12,6 @@ namespace hyposcope {
 namespace {
 
 using nlohmann::json;
-
-template <class... Fs>
-struct Overloaded : Fs... {
-  using Fs::operator()...;
-};
-template <class... Fs>
-Overloaded(Fs...) -> Overloaded<Fs...>;
 
 json num(double v) {
   if (std::isnan(v)) return "NaN";

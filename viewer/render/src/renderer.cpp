@@ -1,3 +1,4 @@
+#include "hyposcope/overloaded.hpp"
 #include "hyposcope/render/renderer.hpp"
 
 #include <algorithm>
@@ -13,13 +14,6 @@
 
 namespace hyposcope::render {
 namespace {
-
-template <class... Fs>
-struct Overloaded : Fs... {
-  using Fs::operator()...;
-};
-template <class... Fs>
-Overloaded(Fs...) -> Overloaded<Fs...>;
 
 struct CachedTexture {
   std::shared_ptr<const CostMap> map;  // held, so the pointer cannot be reused by another map
