@@ -82,19 +82,22 @@ int main(int argc, char** argv) {
 
   // [hyps][mode][traced]
   std::map<std::size_t, std::map<Mode, std::array<Sample, 2>>> table;
+  // Tracing off and on alternate run by run on the same problem, so drift in the machine's load
+  // affects both sides alike; one untimed warm-up run per problem comes first.
   for (std::size_t hyps : {std::size_t{2}, std::size_t{3}}) {
     for (Mode mode : modes) {
-      for (int traced = 0; traced < 2; ++traced) {
-        Sample& s = table[hyps][mode][traced];
-        for (int r = 0; r < repeat; ++r) {
-          for (const Problem& base : problems) {
-            Problem p = base;
-            p.world = base.world.newest(hyps);
-            p.planner.timeLimit = timeLimit;
+      for (int r = -1; r < repeat; ++r) {
+        for (const Problem& base : problems) {
+          Problem p = base;
+          p.world = base.world.newest(hyps);
+          p.planner.timeLimit = timeLimit;
+          for (int traced = 0; traced < 2; ++traced) {
             RecordingSink recorder;
             auto planner = makePlanner(mode);
             const SolveResult res =
                 planner->solve(p, StopCondition::after(timeLimit), traced ? &recorder : nullptr);
+            if (r < 0) continue;  // warm-up
+            Sample& s = table[hyps][mode][traced];
             s.planning += res.stats.planningTime;
             s.expansions += static_cast<double>(res.stats.expansions + res.stats.rerouteExpansions);
             if (hasSolution(res.status)) {
@@ -104,8 +107,8 @@ int main(int argc, char** argv) {
             ++s.runs;
           }
         }
-        std::fprintf(stderr, ".");
       }
+      std::fprintf(stderr, ".");
     }
   }
   std::fprintf(stderr, "\n");

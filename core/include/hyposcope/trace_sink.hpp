@@ -22,6 +22,7 @@ class TraceSink {
 // Keeps every event in memory.
 class RecordingSink final : public TraceSink {
  public:
+  RecordingSink() { events_.reserve(1u << 16); }
   void record(const Event& event) override { events_.push_back(event); }
   [[nodiscard]] const std::vector<Event>& events() const { return events_; }
   std::vector<Event> take() { return std::move(events_); }

@@ -17,12 +17,16 @@ class Emitter {
 
   void emit(ContextId context, EventPayload payload) {
     if (!sink_) return;
-    Event e;
-    e.seq = seq_++;
-    e.context = context;
-    e.time = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0_).count();
-    e.payload = std::move(payload);
-    sink_->record(e);
+    // The clock is read for every event except the per-edge ones, which take the time of the
+    // expansion that generated them: reading it ~30 times per expansion was a measurable cost.
+    if (!std::holds_alternative<EdgeGenerated>(payload) && !std::holds_alternative<NodeCostImproved>(payload)) {
+      now_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0_).count();
+    }
+    event_.seq = seq_++;
+    event_.context = context;
+    event_.time = now_;
+    event_.payload = std::move(payload);
+    sink_->record(event_);
   }
 
   ContextId newContext() { return ++lastContext_; }
@@ -32,6 +36,8 @@ class Emitter {
   std::chrono::steady_clock::time_point t0_;
   std::uint64_t seq_ = 0;
   ContextId lastContext_ = 0;
+  double now_ = 0.0;
+  Event event_;  // reused, so emitting does not construct a fresh Event each time
 };
 
 }  // namespace hyposcope::search

@@ -10,10 +10,11 @@ namespace hyposcope::search {
 
 namespace {
 
-// Reroutes reach a target at any speed, so the speed is not part of the key.
+// Reroutes in secondary hypotheses reach a target at any speed (rerouter.cpp), so there the
+// speed is not part of the key.
 std::uint64_t segmentKey(std::size_t h, NodeId from, const LatticeState& target) {
   LatticeState t = target;
-  t.speed = 0;
+  if (h != 0) t.speed = 0;
   std::uint64_t k = packState(t);
   k ^= (static_cast<std::uint64_t>(from) + 0x9e3779b97f4a7c15ULL) * 0xbf58476d1ce4e5b9ULL;
   return (k << 3) ^ (k >> 61) ^ h;

@@ -45,10 +45,13 @@ RerouteResult Rerouter::run(const RerouteRequest& req) {
     }
     return space_.heuristicIn(s, h);
   };
-  // A target is reached at its position and heading, at any speed: demanding the exact speed too
-  // makes most reroutes fail on the acceleration limits alone (docs/algorithms.md).
+  // In a secondary hypothesis a target is reached at its position and heading, at any speed:
+  // its history there is a cost estimate, and demanding the exact speed makes most reroutes fail
+  // on the acceleration limits alone. In the primary hypothesis, whose history is the trajectory
+  // the robot drives, the speed must match too, or the trajectory would jump in speed.
   auto reached = [&](const LatticeState& s) {
     if (!req.target) return space_.isGoal(s);
+    if (h == 0) return s == *req.target;
     return s.x == req.target->x && s.y == req.target->y && s.heading == req.target->heading;
   };
 
