@@ -246,6 +246,7 @@ void Engine::reviseGraph(NodeId goal, NodeId divergence) {
     for (NodeId c : children_[p]) {
       Node& child = nodes_[c];
       if (child.parent != p || c == goal || child.status == NodeStatus::Removed) continue;
+      if (child.status == NodeStatus::Invalid) continue;  // marked invalid by an earlier revision: stays so
       if (child.evaluated) continue;  // an earlier candidate keeps its own composite edge
       open_.remove(c);
       child.status = NodeStatus::Removed;

@@ -1,0 +1,236 @@
+// PEH, GEH and GEGRH on the paper's worked cases and over generated problems.
+#include <gtest/gtest.h>
+
+#include <map>
+#include <set>
+
+#include "planner_fixtures.hpp"
+
+namespace hyposcope {
+namespace {
+
+using testing::blankMap;
+using testing::fillBox;
+using testing::fillDisc;
+using testing::invalidJoins;
+using testing::makeProblem;
+using testing::randomProblem;
+
+SolveResult solve(Mode mode, Problem p, double epsilon = 1.0, TraceSink* sink = nullptr) {
+  p.planner.initialEpsilon = epsilon;
+  return makePlanner(mode)->solve(p, StopCondition::none(), sink);
+}
+
+template <class T>
+std::vector<std::pair<std::size_t, const T*>> eventsOf(const RecordingSink& sink, ContextId context = 0) {
+  std::vector<std::pair<std::size_t, const T*>> out;
+  for (std::size_t i = 0; i < sink.events().size(); ++i) {
+    const Event& e = sink.events()[i];
+    if (e.context != context) continue;
+    if (const auto* p = std::get_if<T>(&e.payload)) out.push_back({i, p});
+  }
+  return out;
+}
+
+// Node id -> lattice state, from the edges the main search generated.
+std::map<NodeId, LatticeState> nodeStates(const RecordingSink& sink) {
+  std::map<NodeId, LatticeState> states;
+  for (const auto& [i, s] : eventsOf<SearchStarted>(sink)) states[s->startNode] = s->start;
+  for (const auto& [i, e] : eventsOf<EdgeGenerated>(sink)) {
+    if (e->to != kNoNode) states[e->to] = e->toState;
+  }
+  return states;
+}
+
+double minDistanceToBox(const std::vector<TrajectoryPose>& traj, double x0, double y0, double x1, double y1) {
+  double best = kInfiniteCost;
+  for (const auto& p : traj) {
+    const double dx = std::max({x0 - p.x, 0.0, p.x - x1});
+    const double dy = std::max({y0 - p.y, 0.0, p.y - y1});
+    best = std::min(best, std::hypot(dx, dy));
+  }
+  return best;
+}
+
+// Latest g of every main-context node before event index `upTo`.
+std::map<NodeId, double> costsBefore(const RecordingSink& sink, std::size_t upTo) {
+  std::map<NodeId, double> g;
+  for (std::size_t i = 0; i < upTo && i < sink.events().size(); ++i) {
+    const Event& e = sink.events()[i];
+    if (e.context != 0) continue;
+    if (const auto* s = std::get_if<SearchStarted>(&e.payload)) g[s->startNode] = 0.0;
+    if (const auto* c = std::get_if<NodeCostImproved>(&e.payload)) g[c->node] = c->g;
+  }
+  return g;
+}
+
+Problem pehProblem(std::vector<CostMap> maps, StartState start, double gx, double gy) {
+  Problem p = makeProblem(std::move(maps), start, gx, gy, 1.5);
+  p.planner.rerouteMaxExpansions = 2000;  // keeps PEH's many reroutes affordable in a test
+  return p;
+}
+
+SolveResult solveBudget(Mode mode, const Problem& p, std::uint64_t expansions, RecordingSink& sink) {
+  StopCondition stop;
+  stop.maxExpansions = expansions;  // the worked cases need the first reroutes, not a full plan
+  return makePlanner(mode)->solve(p, stop, &sink);
+}
+
+// Case 1: an obstacle only in the secondary map within one edge. PEH reroutes that edge in the
+// secondary map from the edge's own start node, and the node's cost is the mean of the straight
+// edge (primary) and the rerouted edge (secondary).
+TEST(MultiHypothesis, Case1NodeCostIsTheMeanOfStraightAndReroutedEdge) {
+  CostMap primary = blankMap(30.0, 16.0);
+  CostMap secondary = primary;
+  fillDisc(secondary, 9.6, 8.0, 0.25);  // crossed by edges out of lattice (4, 0) and (5, 0)
+  const Problem p = pehProblem({primary, secondary}, {3.0, 8.0, 0.0, 1.0}, 26.0, 8.0);
+  auto space = SearchSpace::build(p).value();
+  RecordingSink sink;
+  solveBudget(Mode::PEH, p, 150, sink);
+  const auto states = nodeStates(sink);
+  const auto& events = sink.events();
+  // Per-hypothesis g of every node as the events report it.
+  std::map<NodeId, std::vector<double>> gh;
+  gh[0] = {0.0, 0.0};
+  int checked = 0;
+  for (std::size_t i = 0; i < events.size(); ++i) {
+    if (events[i].context != 0) continue;
+    if (const auto* c = std::get_if<NodeCostImproved>(&events[i].payload)) {
+      ASSERT_EQ(c->perHypothesis.size(), 2u);
+      gh[c->node] = c->perHypothesis;
+      continue;
+    }
+    const auto* rs = std::get_if<RerouteStarted>(&events[i].payload);
+    if (!rs || rs->target == kNoNode || rs->hypothesis != 1) continue;
+    const RerouteFinished* done = nullptr;
+    std::size_t j = i + 1;
+    for (; j < events.size() && !done; ++j) {
+      if (const auto* rf = std::get_if<RerouteFinished>(&events[j].payload); rf && rf->rerouteContext == rs->rerouteContext) {
+        done = rf;
+      }
+    }
+    ASSERT_NE(done, nullptr) << "every reroute must finish";
+    if (!done->success) continue;
+    // The edge P -> T this reroute replaced in the secondary map, and T's update through it.
+    for (std::size_t k = j; k < events.size(); ++k) {
+      if (events[k].context != 0) continue;
+      if (std::holds_alternative<RerouteStarted>(events[k].payload) ||
+          std::holds_alternative<NodeExpanded>(events[k].payload)) break;
+      const auto* c = std::get_if<NodeCostImproved>(&events[k].payload);
+      if (!c || c->node != rs->target) continue;
+      const auto edge = testing::edgeBetween(space, states.at(c->parent), states.at(c->node));
+      ASSERT_TRUE(edge.has_value());
+      EXPECT_TRUE(edge->validityMask & 1u);
+      // Case 1 proper: the edge itself collides in the secondary map. (Otherwise the parent is
+      // inside the obstacle there and the reroute is Case 2's; the cost rule is the same.)
+      if (!(edge->validityMask & 2u)) ++checked;
+      const double primary = gh.at(c->parent)[0] + edge->duration[0];  // the straight edge
+      const double rerouted = gh.at(rs->from)[1] + done->cost;         // the rerouted edge
+      EXPECT_NEAR(c->perHypothesis[0], primary, 1e-9);
+      EXPECT_NEAR(c->perHypothesis[1], rerouted, 1e-9);
+      EXPECT_NEAR(c->g, (primary + rerouted) / 2.0, 1e-9);
+      break;
+    }
+  }
+  EXPECT_GT(checked, 0) << "no edge colliding only in the secondary map was rerouted";
+}
+
+// Case 2: an obstacle spanning several expansions in the secondary map. The reroute starts from
+// the last node before it, found through the history, not from the target's parent.
+TEST(MultiHypothesis, Case2RerouteStartsBeforeTheObstacle) {
+  CostMap primary = blankMap(36.0, 20.0);
+  CostMap secondary = primary;
+  const double bx0 = 12.0, bx1 = 18.0, by0 = 8.0, by1 = 12.0;
+  fillBox(secondary, bx0, by0, bx1, by1);
+  const Problem p = pehProblem({primary, secondary}, {3.0, 10.0, 0.0, 1.0}, 32.0, 10.0);
+  auto space = SearchSpace::build(p).value();
+  RecordingSink sink;
+  solveBudget(Mode::PEH, p, 400, sink);
+  const auto states = nodeStates(sink);
+  int lookBacks = 0;
+  for (const auto& [i, rs] : eventsOf<RerouteStarted>(sink)) {
+    if (rs->target == kNoNode || rs->hypothesis != 1) continue;
+    const Pose2 from = space.pose(states.at(rs->from));
+    const Pose2 to = space.pose(states.at(rs->target));
+    // From before the obstacle to beyond it, on the straight line through it.
+    if (from.x + 0.75 < bx0 && to.x - 0.75 > bx1 && std::abs(from.y - 10.0) < 1.0 && std::abs(to.y - 10.0) < 1.0) {
+      ++lookBacks;
+    }
+  }
+  EXPECT_GT(lookBacks, 0) << "no reroute bridged the obstacle from a node before it";
+}
+
+// The goal-edge figure: one obstacle only in the secondary map, between start and goal.
+TEST(MultiHypothesis, GoalEdgeCostSitsBetweenShAndVeh) {
+  CostMap primary = blankMap(36.0, 24.0);
+  CostMap secondary = primary;
+  const double bx0 = 14.0, bx1 = 20.0, by0 = 9.0, by1 = 15.0;
+  fillBox(secondary, bx0, by0, bx1, by1);
+  const Problem p = makeProblem({primary, secondary}, {3.0, 12.0, 0.0, 1.0}, 32.0, 12.0, 1.5);
+  auto space = SearchSpace::build(p).value();
+  const SolveResult sh = solve(Mode::SH, p);
+  const SolveResult veh = solve(Mode::VEH, p);
+  const SolveResult geh = solve(Mode::GEH, p);
+  const SolveResult gegrh = solve(Mode::GEGRH, p);
+  for (const auto* r : {&sh, &veh, &geh, &gegrh}) ASSERT_EQ(r->status, SolveStatus::Optimal) << r->message;
+  const double dSh = minDistanceToBox(sh.trajectory, bx0, by0, bx1, by1);
+  const double dVeh = minDistanceToBox(veh.trajectory, bx0, by0, bx1, by1);
+  EXPECT_EQ(dSh, 0.0) << "SH drives through the secondary-only obstacle";
+  EXPECT_GT(dVeh, 0.7) << "VEH keeps its footprint clear of it";
+  for (const auto* r : {&geh, &gegrh}) {
+    // The goal-edge cost averages the primary path and the secondary reroute: it lies between
+    // the optimistic SH cost and the cautious VEH cost, and the trajectory stays primary-valid.
+    EXPECT_GT(r->searchCost, sh.searchCost + 0.1);
+    EXPECT_LT(r->searchCost, veh.searchCost - 0.1);
+    EXPECT_EQ(invalidJoins(space, r->path, 1u), 0);
+    EXPECT_GT(r->stats.reroutes, 0u);
+  }
+  EXPECT_GT(gegrh.stats.revisions, 0u);
+  EXPECT_LE(gegrh.stats.expansions, geh.stats.expansions) << "revision focuses the search";
+}
+
+TEST(MultiHypothesis, PropertiesOver200GeneratedProblems) {
+  int solved = 0;
+  for (std::uint64_t seed = 500; seed < 700; ++seed) {
+    const std::size_t hyps = 2 + seed % 2;
+    Problem p = randomProblem(seed, hyps);
+    p.planner.rerouteMaxExpansions = 2000;
+    auto space = SearchSpace::build(p).value();
+    const SolveResult sh = solve(Mode::SH, p);
+    std::map<Mode, SolveResult> results;
+    // PEH reroutes on every colliding edge and is slow by design: it runs on every tenth problem
+    // (20 of the 200) so the suite stays within CI's budget.
+    std::vector<Mode> modes{Mode::VEH, Mode::GEH, Mode::GEGRH};
+    if (seed % 10 == 0) modes.push_back(Mode::PEH);
+    for (Mode m : modes) {
+      RecordingSink sink;
+      results[m] = solve(m, p, 1.0, m == Mode::GEGRH ? &sink : nullptr);
+      if (m == Mode::GEGRH) {
+        // Graph revision never re-expands a node marked invalid.
+        std::set<NodeId> invalid;
+        for (const Event& e : sink.events()) {
+          if (e.context != 0) continue;
+          if (const auto* g = std::get_if<GraphRevised>(&e.payload)) invalid.insert(g->divergenceNode);
+          if (const auto* x = std::get_if<NodeExpanded>(&e.payload)) {
+            EXPECT_FALSE(invalid.count(x->node)) << "seed " << seed << ": node " << x->node << " re-expanded";
+          }
+        }
+      }
+    }
+    if (!hasSolution(sh.status)) {
+      for (auto& [m, r] : results) EXPECT_FALSE(hasSolution(r.status)) << modeName(m) << " seed " << seed;
+      continue;
+    }
+    ++solved;
+    EXPECT_EQ(invalidJoins(space, sh.path, 1u), 0);
+    for (auto& [m, r] : results) {
+      if (!hasSolution(r.status)) continue;
+      EXPECT_EQ(invalidJoins(space, r.path, 1u), 0) << modeName(m) << " seed " << seed;
+      EXPECT_GE(r.pathDuration, sh.pathDuration - 1e-6) << modeName(m) << " seed " << seed;
+    }
+  }
+  EXPECT_GT(solved, 150);
+}
+
+}  // namespace
+}  // namespace hyposcope
