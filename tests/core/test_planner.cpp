@@ -160,15 +160,16 @@ TEST(Planner, BadInputGivesAStatusNotACrash) {
   const SolveResult zr = solve(Mode::SH, z);
   EXPECT_EQ(zr.status, SolveStatus::InvalidProblem);
   EXPECT_NE(zr.message.find("max_speed"), std::string::npos) << zr.message;
-  // A turning radius no primitive can satisfy leaves the control set empty.
+  // An empty control set is refused with an error, not planned with.
+  const auto empty = ControlSet::fromPrimitives({});
+  ASSERT_FALSE(empty.ok());
+  EXPECT_NE(empty.error().message.find("no primitives"), std::string::npos);
+  // A turning radius no turn can satisfy leaves only straights: still a definite answer, not a hang.
   Problem e = makeProblem({blankMap(20.0, 10.0)}, {2.5, 5.0, 0.0, 0.0}, 17.0, 5.0);
   e.vehicle.minTurningRadius = 100.0;
-  e.lattice.speedLevels = {0.5};
-  e.vehicle.maxAcceleration = 0.01;
   const SolveResult er = solve(Mode::SH, e);
-  EXPECT_TRUE(er.status == SolveStatus::InvalidProblem || er.status == SolveStatus::Optimal ||
-              er.status == SolveStatus::NoPath)
-      << solveStatusName(er.status);
+  ASSERT_EQ(er.status, SolveStatus::Optimal) << er.message;
+  for (const LatticeState& s : er.path) EXPECT_EQ(s.heading, 0) << "only straight primitives remain";
   // A wall across the map: the space is exhausted, not a hang.
   CostMap w = blankMap(20.0, 10.0);
   fillBox(w, 9.0, 0.0, 10.0, 10.0);
