@@ -27,15 +27,15 @@ build: configure
 	$(CMAKE) --build $(BUILD_DIR) -j$(JOBS)
 
 test: deps
-	$(MAKE) build
+	$(MAKE) --no-print-directory build
 	$(CTEST) --test-dir $(BUILD_DIR) --output-on-failure -j$(JOBS)
 
 serve: deps
-	$(MAKE) build
+	$(MAKE) --no-print-directory build
 	./tools/serve.sh $(BUILD_DIR)
 
 bench: deps
-	$(MAKE) build
+	$(MAKE) --no-print-directory build
 	./tools/bench.sh $(BUILD_DIR)
 
 clean:

@@ -1,5 +1,5 @@
 // Planning benchmark on a dataset (default datasets/demo): every mode, with 2 and 3 hypotheses,
-// tracing off (no sink) and with the in-memory recorder. Prints means and the ratios measured in
+// tracing off (no sink), with the in-memory recorder, and with the trace file writer. Prints means and the ratios measured in
 // this one run. Usage: bench_planner [DATASET] [--time-limit S] [--repeat N] [--modes sh,veh,...]
 #include <cstdio>
 #include <cstring>
@@ -11,6 +11,8 @@
 #include "hyposcope/build_info.hpp"
 #include "hyposcope/planner.hpp"
 #include "hyposcope/problem.hpp"
+#include "hyposcope/trace_file.hpp"
+#include "hyposcope/trace_metadata.hpp"
 
 using namespace hyposcope;
 
@@ -80,8 +82,9 @@ int main(int argc, char** argv) {
   std::printf("%s\ndataset %s: %zu problems, time limit %.2f s, %d repeats\n", buildInfoString().c_str(),
               dataset.c_str(), problems.size(), timeLimit, repeat);
 
-  // [hyps][mode][traced]
-  std::map<std::size_t, std::map<Mode, std::array<Sample, 2>>> table;
+  // [hyps][mode][0 = no sink, 1 = in-memory recorder, 2 = trace file writer]
+  std::map<std::size_t, std::map<Mode, std::array<Sample, 3>>> table;
+  const std::string traceFile = "/tmp/hyposcope_bench_planner.hpstrace";
   // Tracing off and on alternate run by run on the same problem, so drift in the machine's load
   // affects both sides alike; one untimed warm-up run per problem comes first.
   for (std::size_t hyps : {std::size_t{2}, std::size_t{3}}) {
@@ -91,11 +94,20 @@ int main(int argc, char** argv) {
           Problem p = base;
           p.world = base.world.newest(hyps);
           p.planner.timeLimit = timeLimit;
-          for (int traced = 0; traced < 2; ++traced) {
+          for (int traced = 0; traced < 3; ++traced) {
             RecordingSink recorder;
+            std::unique_ptr<TraceFileSink> file;
+            if (traced == 2) {
+              auto f = TraceFileSink::create(traceFile, traceMetadata(p));
+              if (!f.ok()) {
+                std::cerr << f.error().message << "\n";
+                return 1;
+              }
+              file = std::move(f.value());
+            }
+            TraceSink* sink = traced == 0 ? nullptr : traced == 1 ? static_cast<TraceSink*>(&recorder) : file.get();
             auto planner = makePlanner(mode);
-            const SolveResult res =
-                planner->solve(p, StopCondition::after(timeLimit), traced ? &recorder : nullptr);
+            const SolveResult res = planner->solve(p, StopCondition::after(timeLimit), sink);
             if (r < 0) continue;  // warm-up
             Sample& s = table[hyps][mode][traced];
             s.planning += res.stats.planningTime;
@@ -114,15 +126,17 @@ int main(int argc, char** argv) {
   std::fprintf(stderr, "\n");
 
   for (auto& [hyps, byMode] : table) {
-    std::printf("\n%zu hypotheses\n%-6s %10s %10s %8s %12s %12s %10s\n", hyps, "mode", "plan (s)", "path (s)",
-                "solved", "exp/s", "rec plan(s)", "rec/off");
+    std::printf("\n%zu hypotheses\n%-6s %10s %10s %8s %12s %12s %10s %10s\n", hyps, "mode", "plan (s)", "path (s)",
+                "solved", "exp/s", "rec plan(s)", "rec/off", "file/off");
     for (auto& [mode, pair] : byMode) {
       const Sample& off = pair[0];
       const Sample& rec = pair[1];
-      std::printf("%-6s %10.4f %10.2f %5d/%-3d %12.0f %12.4f %10.3f\n", std::string(modeName(mode)).c_str(),
+      const Sample& file = pair[2];
+      std::printf("%-6s %10.4f %10.2f %5d/%-3d %12.0f %12.4f %10.3f %10.3f\n", std::string(modeName(mode)).c_str(),
                   off.planning / off.runs, off.solved ? off.duration / off.solved : 0.0, off.solved, off.runs,
                   off.planning > 0 ? off.expansions / off.planning : 0.0, rec.planning / rec.runs,
-                  off.planning > 0 ? rec.planning / off.planning : 0.0);
+                  off.planning > 0 ? rec.planning / off.planning : 0.0,
+                  off.planning > 0 ? file.planning / off.planning : 0.0);
     }
     auto mean = [&](Mode m, bool plan) {
       const Sample& s = byMode[m][0];
@@ -134,5 +148,6 @@ int main(int argc, char** argv) {
                   mean(Mode::GEGRH, true) / mean(Mode::SH, true), mean(Mode::GEGRH, false) / mean(Mode::SH, false));
     }
   }
+  std::remove(traceFile.c_str());
   return 0;
 }
