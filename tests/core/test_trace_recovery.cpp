@@ -22,24 +22,28 @@ using namespace hyposcope::testing;
 constexpr std::uint64_t kSeed = 77;
 constexpr std::uint32_t kChunk = 512;
 
-// The child: record events forever (or until `stopAfterChunks` chunks are flushed, then half a
-// chunk more, then sleep), writing the flushed chunk count to `fd` after each flush.
+// The child: record events forever, or (stopAfterChunks != 0) exactly that many chunks plus half
+// a chunk, then wait until the writer's worker has flushed those chunks and sleep. The flushed
+// chunk count goes to `fd` whenever it changes.
 [[noreturn]] void childWriter(const std::filesystem::path& path, int fd, std::size_t stopAfterChunks) {
   auto sink = TraceFileSink::create(path, nlohmann::json{{"problem", {{"name", "killed"}}}}, TraceWriteOptions{kChunk});
   if (!sink) _exit(3);
   SyntheticSearch search(kSeed);
   std::size_t reported = 0;
-  std::uint64_t afterStop = 0;
-  for (;;) {
+  auto report = [&] {
+    if ((*sink)->chunksWritten() == reported) return;
+    reported = (*sink)->chunksWritten();
+    const std::uint32_t n = static_cast<std::uint32_t>(reported);
+    if (::write(fd, &n, sizeof n) != sizeof n) _exit(4);
+  };
+  const std::uint64_t limit = stopAfterChunks * kChunk + kChunk / 2;
+  for (std::uint64_t i = 0; stopAfterChunks == 0 || i < limit; ++i) {
     (*sink)->record(search.next());
-    if ((*sink)->chunksWritten() != reported) {
-      reported = (*sink)->chunksWritten();
-      const std::uint32_t n = static_cast<std::uint32_t>(reported);
-      if (::write(fd, &n, sizeof n) != sizeof n) _exit(4);
-    }
-    if (stopAfterChunks != 0 && reported >= stopAfterChunks && ++afterStop == kChunk / 2) {
-      for (;;) ::pause();  // half a chunk is buffered in memory, never flushed
-    }
+    report();
+  }
+  for (;;) {  // half a chunk stays buffered in memory, never flushed
+    report();
+    ::usleep(1000);
   }
 }
 

@@ -62,9 +62,10 @@ struct TraceBookmark {
   bool operator==(const TraceBookmark&) const = default;
 };
 
-// Writes events to a trace file as they arrive: each complete chunk is written and flushed
-// (fwrite + fflush) before record() returns, so a killed process leaves every complete chunk
-// readable. record() cannot fail loudly (TraceSink's contract); the first error is kept in
+// Writes events to a trace file as they arrive: record() copies the event into a batch; a worker
+// thread encodes, compresses, writes and flushes (fwrite + fflush) each complete chunk, so a
+// killed process leaves every chunk the worker had written readable (chunksWritten() counts
+// them). record() cannot fail loudly (TraceSink's contract); the first error is kept in
 // status() and later events are dropped. The destructor finishes an unfinished file.
 class TraceFileSink final : public TraceSink {
  public:
