@@ -53,7 +53,9 @@ TEST(Generator, ShippedDemoDatasetIsWhatTheGeneratorWrites) {
     EXPECT_EQ(slurp(e.path()), slurp(shipped / rel)) << rel << " differs from the generator's output";
   }
   for (const auto& e : fs::recursive_directory_iterator(shipped)) {
-    if (e.is_regular_file()) EXPECT_TRUE(generated.count(fs::relative(e.path(), shipped).string())) << e.path();
+    if (e.is_regular_file()) {
+      EXPECT_TRUE(generated.count(fs::relative(e.path(), shipped).string())) << e.path();
+    }
   }
   fs::remove_all(out);
 }

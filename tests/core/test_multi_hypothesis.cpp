@@ -52,18 +52,6 @@ double minDistanceToBox(const std::vector<TrajectoryPose>& traj, double x0, doub
   return best;
 }
 
-// Latest g of every main-context node before event index `upTo`.
-std::map<NodeId, double> costsBefore(const RecordingSink& sink, std::size_t upTo) {
-  std::map<NodeId, double> g;
-  for (std::size_t i = 0; i < upTo && i < sink.events().size(); ++i) {
-    const Event& e = sink.events()[i];
-    if (e.context != 0) continue;
-    if (const auto* s = std::get_if<SearchStarted>(&e.payload)) g[s->startNode] = 0.0;
-    if (const auto* c = std::get_if<NodeCostImproved>(&e.payload)) g[c->node] = c->g;
-  }
-  return g;
-}
-
 Problem pehProblem(std::vector<CostMap> maps, StartState start, double gx, double gy) {
   Problem p = makeProblem(std::move(maps), start, gx, gy, 1.5);
   p.planner.rerouteMaxExpansions = 2000;  // keeps PEH's many reroutes affordable in a test

@@ -148,7 +148,7 @@ class SyntheticSearch {
       const double cost = edgeCost(primitive, s.speed, rng_.below(4));
       emit(ctx, EdgeGenerated{n, to, s, primitive, mask, verdict, cost});
       if (verdict == EdgeVerdict::Kept) {
-        emit(ctx, NodeCostImproved{to, n, g + cost, std::max(0.0, h - cost * 0.9), rng_.below(20) != 0});
+        emit(ctx, NodeCostImproved{to, n, g + cost, std::max(0.0, h - cost * 0.9), rng_.below(20) != 0, {}});
       }
     }
   }
