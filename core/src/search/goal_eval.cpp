@@ -96,16 +96,8 @@ RerouteResult Engine::rerouteWithBackoff(std::size_t h, const std::vector<NodeId
 }
 
 void Engine::acceptSolution(NodeId n) {
-  Node& node = nodes_[n];
-  GoalRecord record;
-  if (node.goalRecord >= 0) {
-    record = goalRecords_[static_cast<std::size_t>(node.goalRecord)];
-  } else {  // SH, VEH: the back-pointer path is the primary trajectory
-    primaryTrajectoryOf(pathTo(n), record);
-    record.primaryDuration = mode_ == Mode::SH || mode_ == Mode::VEH ? node.g : node.gh[0];
-    record.primaryValid = true;
-  }
-  if (!haveSolution_ && stats_.timeToFirstSolution < 0) {
+  const Node& node = nodes_[n];
+  if (!haveSolution_) {
     stats_.timeToFirstSolution = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0_).count();
   }
   // The popped goal has the least key, so the best solution so far is epsilon-suboptimal for
@@ -114,7 +106,14 @@ void Engine::acceptSolution(NodeId n) {
   haveSolution_ = true;
   bestEpsilon_ = epsilon_;
   if (better) {
-    best_ = std::move(record);
+    if (node.goalRecord >= 0) {
+      best_ = goalRecords_[static_cast<std::size_t>(node.goalRecord)];
+    } else {  // SH, VEH: the back-pointer path is the primary trajectory
+      best_ = GoalRecord{};
+      primaryTrajectoryOf(pathTo(n), best_);
+      best_.primaryDuration = node.g;
+      best_.primaryValid = true;
+    }
     bestCost_ = node.g;
     // The path through back-pointers (in GEGRH through the composite edge of a revised goal).
     if (emitter_.on()) emitter_.emit(0, SolutionImproved{bestCost_, best_.primaryDuration, epsilon_, pathTo(n)});
@@ -133,9 +132,6 @@ bool Engine::onGoalPopped(NodeId n) {
   return false;
 }
 
-}  // namespace hyposcope::search
-
-namespace hyposcope::search {
 
 // GEH Algorithm lines 7-11 (and the goal step of PEH and GEGRH): for all hypotheses, if the path
 // is invalid there, reroute from its divergence point to the goal and update the goal-edge cost.

@@ -89,9 +89,8 @@ RerouteResult Rerouter::run(const RerouteRequest& req) {
     space_.successors(sn.state, successors_);
     const double gN = nodes[n].g;
     for (const EdgeEval& e : successors_) {
-      const bool valid = (e.validityMask >> h) & 1u;
       const double c = e.duration[h];
-      if (!valid || !std::isfinite(c)) {
+      if (!e.usableIn(h)) {  // collides in h, or its speed change is infeasible there
         if (emitter_.on()) {
           emitter_.emit(ctx, EdgeGenerated{n, kNoNode, e.to, e.primitive, e.validityMask,
                                            e.verdict == EdgeVerdict::Kept ? EdgeVerdict::InvalidInMode : e.verdict,
