@@ -11,6 +11,8 @@ using Argv = std::vector<std::string>;
 int runMap(const Argv& args);   // map info FILE
 int runPlan(const Argv& args);  // plan PROBLEM
 int runGen(const Argv& args);   // gen (datasets)
-int runTrace(const Argv& args);  // trace info/export/bookmark(s) FILE
+int runTrace(const Argv& args);  // trace info/export/bookmark(s)/state/diff FILE
+int runRender(const Argv& args);  // render TRACE --step K -o OUT
+int runFigure(const Argv& args);  // figure PROBLEM --modes ... -o OUT
 
 }  // namespace hyposcope::cli

@@ -25,7 +25,9 @@ const Command kCommands[] = {
     {"gen", "generate datasets of inconsistent map histories (gen demo)", hyposcope::cli::runGen},
     {"version", "print the version and git revision", runVersion},
     {"map", "inspect map files (map info FILE)", hyposcope::cli::runMap},
-    {"trace", "inspect and export trace files (info, export)", hyposcope::cli::runTrace},
+    {"trace", "inspect, replay and export trace files (info, state, diff, export)", hyposcope::cli::runTrace},
+    {"render", "draw one trace step as PNG (off-screen OpenGL) or SVG", hyposcope::cli::runRender},
+    {"figure", "plan a problem in several modes and draw the comparison figure", hyposcope::cli::runFigure},
 };
 
 void printHelp(std::ostream& os) {

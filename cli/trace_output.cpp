@@ -1,5 +1,6 @@
 #include "trace_output.hpp"
 
+#include <filesystem>
 #include <fstream>
 
 #include "hyposcope/trace_file.hpp"
@@ -27,14 +28,23 @@ bool endsWith(const std::string& s, const std::string& suffix) {
 
 }  // namespace
 
-Result<std::unique_ptr<TraceSink>> openTraceOutput(const std::string& file, const Problem& problem) {
+Result<std::unique_ptr<TraceSink>> openTraceOutput(const std::string& file, const Problem& problem,
+                                                   const std::string& problemFile) {
+  nlohmann::json metadata = traceMetadata(problem);
+  if (!problemFile.empty()) {
+    // Where the problem (and through it the maps) can be found again: `hyposcope render` loads
+    // it from here and checks every map against the content hash beside it.
+    std::error_code ec;
+    const auto absolute = std::filesystem::absolute(problemFile, ec);
+    metadata["problem"]["file"] = ec ? problemFile : absolute.lexically_normal().string();
+  }
   if (endsWith(file, ".jsonl")) {
     std::ofstream out(file, std::ios::binary | std::ios::trunc);
     if (!out) return makeError(ErrorKind::Io, file + ": cannot open for writing");
-    out << traceMetadata(problem).dump() << '\n';  // the first line describes the run
+    out << metadata.dump() << '\n';  // the first line describes the run
     return std::unique_ptr<TraceSink>(std::make_unique<JsonLinesSink>(std::move(out)));
   }
-  auto sink = TraceFileSink::create(file, traceMetadata(problem));
+  auto sink = TraceFileSink::create(file, metadata);
   if (!sink.ok()) return sink.error();
   return std::unique_ptr<TraceSink>(std::move(sink.value()));
 }

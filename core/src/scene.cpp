@@ -16,7 +16,7 @@ Palette Palette::paper() {
   p.background = {255, 255, 255, 255};
   p.expansions = {0, 0, 0, 255};
   p.open = {0, 160, 255, 255};
-  p.revised = {255, 150, 0, 255};
+  p.revised = {140, 90, 40, 255};  // brown: apart from the orange divergence points
   p.invalid = {200, 0, 0, 255};
   p.divergence = {255, 120, 0, 255};
   p.solution = {0, 170, 0, 255};

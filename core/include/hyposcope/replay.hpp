@@ -98,6 +98,11 @@ class TraceState {
   [[nodiscard]] std::optional<std::uint64_t> bestSolutionEvent() const { return bestSolution_; }
   [[nodiscard]] const SolutionImproved* bestSolution() const;
   [[nodiscard]] const std::vector<HypothesisState>& hypotheses() const { return hypotheses_; }
+  // Hypothesis h as it stood after an earlier event (e.g. when a candidate was created); an
+  // unevaluated state when h is out of range or nothing had happened yet.
+  [[nodiscard]] HypothesisState hypothesisAt(std::uint32_t h, std::uint64_t event) const;
+  // The trace's event at index i (for trajectories a hypothesis state points to); nullptr beyond it.
+  [[nodiscard]] const Event* eventAt(std::uint64_t i) const;
   [[nodiscard]] Mode mode() const;
   [[nodiscard]] std::uint32_t hypothesisCount() const;
 

@@ -581,6 +581,22 @@ std::vector<NodeId> TraceState::pathTo(NodeId n, ContextId c) const {
   return path;
 }
 
+HypothesisState TraceState::hypothesisAt(std::uint32_t h, std::uint64_t event) const {
+  HypothesisState hs;
+  hs.hypothesis = h;
+  if (h >= data_->hypothesisHistory.size()) return hs;
+  const auto& hist = data_->hypothesisHistory[h];
+  const std::uint64_t k = std::min(event, step_);
+  auto r = std::upper_bound(hist.begin(), hist.end(), k, [](std::uint64_t v, const HypothesisRecord& x) { return v < x.event; });
+  if (r != hist.begin()) hs = std::prev(r)->state;
+  return hs;
+}
+
+const Event* TraceState::eventAt(std::uint64_t i) const {
+  const auto& ev = data_->trace->events();
+  return i < ev.size() ? &ev[i] : nullptr;
+}
+
 const SolutionImproved* TraceState::bestSolution() const {
   if (!bestSolution_) return nullptr;
   return std::get_if<SolutionImproved>(&data_->trace->events()[*bestSolution_].payload);
