@@ -18,6 +18,10 @@
 #include <vector>
 
 #include "hyposcope/build_info.hpp"
+#include "hyposcope/planner.hpp"
+#include "hyposcope/replay.hpp"
+#include "hyposcope/trace_metadata.hpp"
+#include "hyposcope/trace_scene.hpp"
 #include "hyposcope/png_codec.hpp"
 #include "hyposcope/render/offscreen.hpp"
 #include "hyposcope/scene.hpp"
@@ -172,10 +176,36 @@ int main(int argc, char** argv) {
   const double millionMs = medianMs(std::max(3, repeat / 3), [&] { renderInto(million); });
   const RgbaImage millionImg = img;
 
+  // A real trace: the demo problem planned in GEGRH, its final state drawn by buildScene over the
+  // primary map (the snapshot `hyposcope render --last --panels primary` makes).
+  const std::string problemFile = std::string(HYPOSCOPE_SOURCE_DIR) + "/datasets/demo/demo-d00_c03.json";
+  auto problem = readProblem(problemFile);
+  if (!problem) {
+    std::printf("bench_render: %s\n", problem.error().message.c_str());
+    return 1;
+  }
+  problem->planner.mode = Mode::GEGRH;
+  RecordingSink sink;
+  (void)makePlanner(Mode::GEGRH)->solve(*problem, StopCondition::after(5.0), &sink);
+  const Trace trace = Trace::fromEvents(traceMetadata(*problem), sink.take());
+  const Replay replay(trace);
+  const TraceState state = replay.stateAt(trace.size() - 1).value();
+  const SceneSource source = SceneSource::fromProblem(*problem).value();
+  TraceViewOptions view;
+  view.panels = {{{0}, ""}};
+  Scene demo;
+  const double buildMs = medianMs(repeat, [&] { demo = buildScene(state, source, view).value(); });
+  const std::size_t demoSegs = std::get<PolylineLayer>(demo.panels[0].findLayer("expansions")->content).segmentCount();
+  renderInto(demo);
+  const double demoMs = medianMs(repeat, [&] { renderInto(demo); });
+  const RgbaImage demoImg = img;
+
   std::printf("\nmedians of %d runs (%dx%d)\n", repeat, kSize, kSize);
   std::printf("  render typical (480x480 map, %zu segments), map cached : %8.2f ms\n", typicalSegs, typicalMs);
   std::printf("  render typical, first time (colourise + upload map)     : %8.2f ms\n", firstMs);
   std::printf("  render 1,000,000 segments                                : %8.2f ms\n", millionMs);
+  std::printf("  demo GEGRH trace, last step: buildScene (%zu events)     : %8.2f ms\n", trace.size(), buildMs);
+  std::printf("  demo GEGRH trace, last step: render (%zu segments)      : %8.2f ms\n", demoSegs, demoMs);
   std::printf("  PNG encode of the typical snapshot (%zu bytes)          : %8.2f ms\n", png.size(), encodeMs);
   std::printf("  SVG of the typical scene (%zu bytes)                    : %8.2f ms\n", svg.size(), svgMs);
   std::printf("ratios\n");
@@ -188,6 +218,7 @@ int main(int argc, char** argv) {
   const std::string tag = "_msaa" + std::to_string(r->samples());
   (void)writePngFile(typicalImg, out / ("hyposcope_bench_typical_1024" + tag + ".png"));
   (void)writePngFile(millionImg, out / ("hyposcope_bench_1m_1024" + tag + ".png"));
-  std::printf("renders written to %s/hyposcope_bench_{typical,1m}_1024%s.png\n", out.c_str(), tag.c_str());
+  (void)writePngFile(demoImg, out / ("hyposcope_bench_demo_1024" + tag + ".png"));
+  std::printf("renders written to %s/hyposcope_bench_{typical,1m,demo}_1024%s.png\n", out.c_str(), tag.c_str());
   return 0;
 }
