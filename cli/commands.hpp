@@ -12,5 +12,6 @@ int runMap(const Argv& args);   // map info FILE
 int runPlan(const Argv& args);  // plan PROBLEM
 int runGen(const Argv& args);   // gen (datasets)
 int runTrace(const Argv& args);  // trace info/export/bookmark(s) FILE
+int runBench(const Argv& args);  // bench DATASET, bench merge DIR...
 
 }  // namespace hyposcope::cli

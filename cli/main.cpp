@@ -22,6 +22,7 @@ struct Command {
 // One line per subcommand; add a command here when its cmd_*.cpp exists.
 const Command kCommands[] = {
     {"plan", "plan one problem in a search mode and print the result", hyposcope::cli::runPlan},
+    {"bench", "benchmark a dataset in every mode: the paper's table, CSV, JSON, box plots", hyposcope::cli::runBench},
     {"gen", "generate datasets of inconsistent map histories (gen demo)", hyposcope::cli::runGen},
     {"version", "print the version and git revision", runVersion},
     {"map", "inspect map files (map info FILE)", hyposcope::cli::runMap},

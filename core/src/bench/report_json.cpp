@@ -1,0 +1,317 @@
+// The benchmark's JSON file (format "hyposcope-bench", version 1; schema in docs/benchmark.md):
+// written by `hyposcope bench`, read back by `hyposcope bench merge`.
+#include <cmath>
+#include <limits>
+#include <nlohmann/json.hpp>
+#include <optional>
+
+#include "hyposcope/benchmark.hpp"
+#include "io/json_io.hpp"
+
+namespace hyposcope {
+namespace {
+
+using nlohmann::json;
+
+json number(double v) { return std::isfinite(v) ? json(v) : json(nullptr); }
+
+json sampleJson(const SampleSummary& s) {
+  return {{"n", s.n},           {"mean", number(s.mean)}, {"stddev", number(s.stddev)},
+          {"ci95", number(s.ci95)}, {"min", number(s.min)},   {"q1", number(s.q1)},
+          {"median", number(s.median)}, {"q3", number(s.q3)}, {"max", number(s.max)}};
+}
+
+json runJson(const RunRecord& r) {
+  return {{"problem_index", r.problemIndex},
+          {"problem", r.problem},
+          {"name", r.name},
+          {"mode", std::string(modeName(r.mode))},
+          {"hypotheses", r.hypotheses},
+          {"status", r.status},
+          {"solved", r.solved},
+          {"time_limit_hit", r.timeLimitHit},
+          {"planning_time", r.planningTime},
+          {"time_to_first_solution", r.timeToFirstSolution >= 0 ? json(r.timeToFirstSolution) : json(nullptr)},
+          {"path_duration", r.solved ? json(r.pathDuration) : json(nullptr)},
+          {"search_cost", r.solved ? json(r.searchCost) : json(nullptr)},
+          {"epsilon", r.solved ? json(r.epsilon) : json(nullptr)},
+          {"expansions", r.expansions},
+          {"reroute_expansions", r.rerouteExpansions},
+          {"generated", r.generated},
+          {"reroutes", r.reroutes},
+          {"failed_reroutes", r.failedReroutes},
+          {"revisions", r.revisions},
+          {"iterations", r.iterations},
+          {"error", r.error}};
+}
+
+json sourceJson(const RunEnvironment& e) {
+  return {{"machine",
+           {{"cpu", e.machine.cpu},
+            {"cores", e.machine.cores},
+            {"ram_bytes", e.machine.ramBytes},
+            {"hostname", e.machine.hostname}}},
+          {"build",
+           {{"version", e.version},
+            {"git_rev", e.gitRev},
+            {"build_type", e.buildType},
+            {"compiler", e.compiler}}},
+          {"date", e.date},
+          {"command", e.command},
+          {"shard", {{"index", e.shard.index}, {"count", e.shard.count}}},
+          {"jobs", e.jobs},
+          {"wall_time", e.wallTime}};
+}
+
+// Reads fields of the parsed JSON; the first problem found is kept and later reads return
+// defaults, so the parser reads straight through and checks once at the end.
+class FieldReader {
+ public:
+  explicit FieldReader(std::string source) : source_(std::move(source)) {}
+  [[nodiscard]] const std::optional<Error>& error() const { return error_; }
+
+  const json* object(const json& o, const char* key, const std::string& where) {
+    const json* v = find(o, key, where);
+    if (v && !v->is_object()) return fail(where, key, "expected an object"), nullptr;
+    return v;
+  }
+  const json* array(const json& o, const char* key, const std::string& where) {
+    const json* v = find(o, key, where);
+    if (v && !v->is_array()) return fail(where, key, "expected an array"), nullptr;
+    return v;
+  }
+  std::string str(const json& o, const char* key, const std::string& where) {
+    const json* v = find(o, key, where);
+    if (!v) return "";
+    if (!v->is_string()) return fail(where, key, "expected a string"), "";
+    return v->get<std::string>();
+  }
+  bool boolean(const json& o, const char* key, const std::string& where) {
+    const json* v = find(o, key, where);
+    if (!v) return false;
+    if (!v->is_boolean()) return fail(where, key, "expected true or false"), false;
+    return v->get<bool>();
+  }
+  // A finite number; `nullValue` is returned for JSON null when nulls are allowed.
+  double num(const json& o, const char* key, const std::string& where,
+             std::optional<double> nullValue = std::nullopt) {
+    const json* v = find(o, key, where);
+    if (!v) return 0.0;
+    if (v->is_null() && nullValue) return *nullValue;
+    if (!v->is_number()) return fail(where, key, "expected a number"), 0.0;
+    const double d = v->get<double>();
+    if (!std::isfinite(d)) return fail(where, key, "expected a finite number"), 0.0;
+    return d;
+  }
+  std::uint64_t count(const json& o, const char* key, const std::string& where) {
+    const json* v = find(o, key, where);
+    if (!v) return 0;
+    if (!v->is_number_unsigned() && !(v->is_number_integer() && v->get<std::int64_t>() >= 0)) {
+      return fail(where, key, "expected a non-negative integer"), 0;
+    }
+    return v->get<std::uint64_t>();
+  }
+  void keys(const json& o, const std::set<std::string>& allowed, const std::string& where) {
+    if (error_) return;
+    if (auto r = jsonio::checkKeys(o, allowed, source_, where); !r.ok()) error_ = r.error();
+  }
+  void fail(const std::string& where, const std::string& key, const std::string& what) {
+    if (!error_) {
+      error_ = jsonio::fieldError(ErrorKind::Invalid, source_, where.empty() ? key : where + "." + key, what);
+    }
+  }
+
+ private:
+  const json* find(const json& o, const char* key, const std::string& where) {
+    if (error_) return nullptr;
+    const auto it = o.find(key);
+    if (it == o.end()) return fail(where, key, "missing"), nullptr;
+    return &*it;
+  }
+  std::string source_;
+  std::optional<Error> error_;
+};
+
+RunRecord parseRun(FieldReader& f, const json& j, const std::string& where) {
+  f.keys(j,
+         {"problem_index", "problem", "name", "mode", "hypotheses", "status", "solved",
+          "time_limit_hit", "planning_time", "time_to_first_solution", "path_duration", "search_cost",
+          "epsilon", "expansions", "reroute_expansions", "generated", "reroutes", "failed_reroutes",
+          "revisions", "iterations", "error"},
+         where);
+  RunRecord r;
+  r.problemIndex = f.count(j, "problem_index", where);
+  r.problem = f.str(j, "problem", where);
+  r.name = f.str(j, "name", where);
+  const std::string mode = f.str(j, "mode", where);
+  if (!f.error()) {
+    auto m = parseMode(mode);
+    if (!m.ok()) f.fail(where, "mode", m.error().message);
+    else r.mode = *m;
+  }
+  const std::uint64_t h = f.count(j, "hypotheses", where);
+  if (!f.error() && (h < 1 || h > kMaxHypotheses)) f.fail(where, "hypotheses", "expected 1..8");
+  r.hypotheses = static_cast<int>(h);
+  r.status = f.str(j, "status", where);
+  r.solved = f.boolean(j, "solved", where);
+  r.timeLimitHit = f.boolean(j, "time_limit_hit", where);
+  r.planningTime = f.num(j, "planning_time", where);
+  r.timeToFirstSolution = f.num(j, "time_to_first_solution", where, -1.0);
+  r.pathDuration = f.num(j, "path_duration", where, 0.0);
+  r.searchCost = f.num(j, "search_cost", where, 0.0);
+  r.epsilon = f.num(j, "epsilon", where, 0.0);
+  r.expansions = f.count(j, "expansions", where);
+  r.rerouteExpansions = f.count(j, "reroute_expansions", where);
+  r.generated = f.count(j, "generated", where);
+  r.reroutes = f.count(j, "reroutes", where);
+  r.failedReroutes = f.count(j, "failed_reroutes", where);
+  r.revisions = f.count(j, "revisions", where);
+  r.iterations = static_cast<std::uint32_t>(f.count(j, "iterations", where));
+  r.error = f.str(j, "error", where);
+  return r;
+}
+
+RunEnvironment parseSource(FieldReader& f, const json& j, const std::string& where) {
+  RunEnvironment e;
+  f.keys(j, {"machine", "build", "date", "command", "shard", "jobs", "wall_time"}, where);
+  if (const json* m = f.object(j, "machine", where)) {
+    const std::string w = where + ".machine";
+    f.keys(*m, {"cpu", "cores", "ram_bytes", "hostname"}, w);
+    e.machine.cpu = f.str(*m, "cpu", w);
+    e.machine.cores = static_cast<unsigned>(f.count(*m, "cores", w));
+    e.machine.ramBytes = f.count(*m, "ram_bytes", w);
+    e.machine.hostname = f.str(*m, "hostname", w);
+  }
+  if (const json* b = f.object(j, "build", where)) {
+    const std::string w = where + ".build";
+    f.keys(*b, {"version", "git_rev", "build_type", "compiler"}, w);
+    e.version = f.str(*b, "version", w);
+    e.gitRev = f.str(*b, "git_rev", w);
+    e.buildType = f.str(*b, "build_type", w);
+    e.compiler = f.str(*b, "compiler", w);
+  }
+  e.date = f.str(j, "date", where);
+  e.command = f.str(j, "command", where);
+  if (const json* s = f.object(j, "shard", where)) {
+    const std::string w = where + ".shard";
+    f.keys(*s, {"index", "count"}, w);
+    e.shard.index = f.count(*s, "index", w);
+    e.shard.count = f.count(*s, "count", w);
+    if (!f.error() && e.shard.index >= e.shard.count) f.fail(w, "index", "must be below count");
+  }
+  e.jobs = static_cast<int>(f.count(j, "jobs", where));
+  e.wallTime = f.num(j, "wall_time", where);
+  return e;
+}
+
+}  // namespace
+
+std::string benchJson(const BenchResults& results) {
+  json j;
+  j["format"] = kBenchFormat;
+  j["version"] = kBenchFormatVersion;
+  j["dataset"] = {{"name", results.datasetName},
+                  {"path", results.datasetPath},
+                  {"problems", results.datasetProblems}};
+  json modes = json::array();
+  for (Mode m : results.settings.modes) modes.push_back(std::string(modeName(m)));
+  j["settings"] = {{"modes", modes},
+                   {"hypotheses", results.settings.hypotheses},
+                   {"time_limit", results.settings.timeLimit},
+                   {"epsilon", results.settings.epsilon}};
+  j["timing_comparable"] = results.timingComparable();
+  json& sources = j["sources"] = json::array();
+  for (const RunEnvironment& e : results.sources) sources.push_back(sourceJson(e));
+  json& runs = j["runs"] = json::array();
+  for (const RunRecord& r : results.runs) runs.push_back(runJson(r));
+  json& summary = j["summary"] = json::array();
+  for (const GroupSummary& g : summarizeRuns(results.runs, results.settings)) {
+    summary.push_back({{"mode", std::string(modeName(g.mode))},
+                       {"hypotheses", g.hypotheses},
+                       {"runs", g.runs},
+                       {"solved", g.solved},
+                       {"errors", g.errors},
+                       {"success_rate", g.runs ? json(static_cast<double>(g.solved) / static_cast<double>(g.runs)) : json(nullptr)},
+                       {"time_limit_hits", g.timeLimitHits},
+                       {"planning_time", sampleJson(g.planningTime)},
+                       {"path_duration", sampleJson(g.pathDuration)},
+                       {"expansions", sampleJson(g.expansions)},
+                       {"reroutes", sampleJson(g.reroutes)}});
+  }
+  return j.dump(1) + "\n";
+}
+
+Result<BenchResults> parseBenchJson(const std::string& text, const std::string& source) {
+  auto parsed = jsonio::parseJson(text, source);
+  if (!parsed.ok()) return parsed.error();
+  const json& j = *parsed;
+  if (auto r = jsonio::checkHeader(j, kBenchFormat, kBenchFormatVersion, source); !r.ok()) {
+    return r.error();
+  }
+  try {
+    FieldReader f(source);
+    f.keys(j, {"format", "version", "dataset", "settings", "timing_comparable", "sources", "runs", "summary"}, "");
+    BenchResults out;
+    if (const json* d = f.object(j, "dataset", "")) {
+      f.keys(*d, {"name", "path", "problems"}, "dataset");
+      out.datasetName = f.str(*d, "name", "dataset");
+      out.datasetPath = f.str(*d, "path", "dataset");
+      out.datasetProblems = f.count(*d, "problems", "dataset");
+    }
+    if (const json* s = f.object(j, "settings", "")) {
+      f.keys(*s, {"modes", "hypotheses", "time_limit", "epsilon"}, "settings");
+      out.settings.modes.clear();
+      out.settings.hypotheses.clear();
+      if (const json* modes = f.array(*s, "modes", "settings")) {
+        std::string list;
+        for (const json& m : *modes) {
+          if (!list.empty()) list += ',';
+          list += m.is_string() ? m.get<std::string>() : m.dump();
+        }
+        auto parsedModes = parseModeList(list);
+        if (!parsedModes.ok()) f.fail("settings", "modes", parsedModes.error().message);
+        else out.settings.modes = *parsedModes;
+      }
+      if (const json* hyps = f.array(*s, "hypotheses", "settings")) {
+        std::string list;
+        for (const json& h : *hyps) {
+          if (!list.empty()) list += ',';
+          list += h.dump();
+        }
+        if (!hyps->empty()) {
+          auto parsedHyps = parseHypothesisList(list);
+          if (!parsedHyps.ok()) f.fail("settings", "hypotheses", parsedHyps.error().message);
+          else out.settings.hypotheses = *parsedHyps;
+        }
+      }
+      out.settings.timeLimit = f.num(*s, "time_limit", "settings");
+      out.settings.epsilon = f.num(*s, "epsilon", "settings");
+    }
+    if (const json* sources = f.array(j, "sources", "")) {
+      for (std::size_t i = 0; i < sources->size() && !f.error(); ++i) {
+        const std::string w = "sources[" + std::to_string(i) + "]";
+        if (!(*sources)[i].is_object()) f.fail("", w, "expected an object");
+        else out.sources.push_back(parseSource(f, (*sources)[i], w));
+      }
+    }
+    if (const json* runs = f.array(j, "runs", "")) {
+      for (std::size_t i = 0; i < runs->size() && !f.error(); ++i) {
+        const std::string w = "runs[" + std::to_string(i) + "]";
+        if (!(*runs)[i].is_object()) f.fail("", w, "expected an object");
+        else out.runs.push_back(parseRun(f, (*runs)[i], w));
+      }
+    }
+    if (f.error()) return *f.error();
+    return out;
+  } catch (const json::exception& e) {
+    return makeError(ErrorKind::Invalid, source + ": " + e.what());
+  }
+}
+
+Result<BenchResults> readBenchJson(const std::filesystem::path& file) {
+  auto text = jsonio::readText(file, "benchmark results.json");
+  if (!text.ok()) return text.error();
+  return parseBenchJson(*text, file.string());
+}
+
+}  // namespace hyposcope

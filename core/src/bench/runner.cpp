@@ -1,0 +1,258 @@
+// Running the benchmark: parsing its settings, planning each problem in each mode and hypothesis
+// count, and spreading problems over worker threads when asked to.
+#include <algorithm>
+#include <atomic>
+#include <cctype>
+#include <chrono>
+#include <charconv>
+#include <mutex>
+#include <set>
+#include <thread>
+
+#include "hyposcope/benchmark.hpp"
+#include "hyposcope/planner.hpp"
+
+namespace hyposcope {
+namespace {
+
+std::vector<std::string> splitList(const std::string& text) {
+  std::vector<std::string> out;
+  std::string cur;
+  for (char c : text) {
+    if (c == ',') {
+      out.push_back(cur);
+      cur.clear();
+    } else if (!std::isspace(static_cast<unsigned char>(c))) {
+      cur.push_back(c);
+    }
+  }
+  out.push_back(cur);
+  return out;
+}
+
+std::optional<long long> parseInteger(const std::string& s) {
+  long long v = 0;
+  const char* end = s.data() + s.size();
+  auto [ptr, ec] = std::from_chars(s.data(), end, v);
+  if (s.empty() || ec != std::errc() || ptr != end) return std::nullopt;
+  return v;
+}
+
+RunRecord baseRecord(std::size_t problemIndex, const std::string& problemId, const std::string& name,
+                     Mode mode, int hyps) {
+  RunRecord r;
+  r.problemIndex = problemIndex;
+  r.problem = problemId;
+  r.name = name;
+  r.mode = mode;
+  r.hypotheses = hyps;
+  return r;
+}
+
+RunRecord errorRecord(RunRecord r, std::string message) {
+  r.status = "error";
+  r.error = std::move(message);
+  return r;
+}
+
+RunRecord planOnce(const Problem& full, RunRecord r, const BenchSettings& settings) {
+  if (static_cast<std::size_t>(r.hypotheses) > full.world.size()) {
+    std::string message = r.problem + ": has " + std::to_string(full.world.size()) + " map(s), " +
+                          std::to_string(r.hypotheses) + " hypotheses requested";
+    return errorRecord(std::move(r), std::move(message));
+  }
+  Problem p = full;
+  p.world = full.world.newest(static_cast<std::size_t>(r.hypotheses));
+  p.mapPaths.resize(static_cast<std::size_t>(r.hypotheses));
+  p.planner.mode = r.mode;
+  p.planner.timeLimit = settings.timeLimit;
+  p.planner.initialEpsilon = settings.epsilon;
+  auto planner = makePlanner(r.mode);
+  const SolveResult s = planner->solve(p, StopCondition::after(settings.timeLimit), nullptr);
+  r.status = std::string(solveStatusName(s.status));
+  r.solved = hasSolution(s.status);
+  r.timeLimitHit = s.status == SolveStatus::TimeLimitWithSolution ||
+                   s.status == SolveStatus::TimeLimitNoSolution;
+  r.planningTime = s.stats.planningTime;
+  r.timeToFirstSolution = s.stats.timeToFirstSolution;
+  r.pathDuration = r.solved ? s.pathDuration : 0.0;
+  r.searchCost = r.solved ? s.searchCost : 0.0;
+  r.epsilon = r.solved ? s.epsilon : 0.0;
+  r.expansions = s.stats.expansions;
+  r.rerouteExpansions = s.stats.rerouteExpansions;
+  r.generated = s.stats.generated;
+  r.reroutes = s.stats.reroutes;
+  r.failedReroutes = s.stats.failedReroutes;
+  r.revisions = s.stats.revisions;
+  r.iterations = s.stats.iterations;
+  if (!r.solved) r.error = s.message;
+  return r;
+}
+
+std::string relativeId(const std::filesystem::path& file, const std::filesystem::path& root) {
+  const auto rel = file.lexically_relative(root);
+  if (rel.empty() || rel.native().rfind("..", 0) == 0) return file.generic_string();
+  return rel.generic_string();
+}
+
+}  // namespace
+
+Result<Shard> parseShard(const std::string& text) {
+  const auto slash = text.find('/');
+  const auto bad = [&] {
+    return makeError(ErrorKind::Invalid, "--shard: expected I/N with 0 <= I < N (e.g. 0/4), got '" +
+                                             text + "'");
+  };
+  if (slash == std::string::npos) return bad();
+  const auto i = parseInteger(text.substr(0, slash));
+  const auto n = parseInteger(text.substr(slash + 1));
+  if (!i || !n || *n < 1 || *i < 0 || *i >= *n) return bad();
+  return Shard{static_cast<std::size_t>(*i), static_cast<std::size_t>(*n)};
+}
+
+Result<std::vector<Mode>> parseModeList(const std::string& text) {
+  std::vector<Mode> modes;
+  for (const std::string& name : splitList(text)) {
+    if (name.empty()) return makeError(ErrorKind::Invalid, "--modes: empty mode name in '" + text + "'");
+    auto m = parseMode(name);
+    if (!m.ok()) return makeError(ErrorKind::Invalid, "--modes: " + m.error().message);
+    if (std::find(modes.begin(), modes.end(), *m) != modes.end()) {
+      return makeError(ErrorKind::Invalid, "--modes: '" + name + "' is listed twice");
+    }
+    modes.push_back(*m);
+  }
+  return modes;
+}
+
+Result<std::vector<int>> parseHypothesisList(const std::string& text) {
+  std::vector<int> counts;
+  for (const std::string& item : splitList(text)) {
+    const auto v = parseInteger(item);
+    if (!v || *v < 1 || *v > static_cast<long long>(kMaxHypotheses)) {
+      return makeError(ErrorKind::Invalid, "--hypotheses: expected counts between 1 and " +
+                                               std::to_string(kMaxHypotheses) + ", got '" + item + "'");
+    }
+    if (std::find(counts.begin(), counts.end(), *v) != counts.end()) {
+      return makeError(ErrorKind::Invalid, "--hypotheses: " + item + " is listed twice");
+    }
+    counts.push_back(static_cast<int>(*v));
+  }
+  std::sort(counts.begin(), counts.end());
+  return counts;
+}
+
+std::vector<int> hypothesisCountsFor(Mode mode, const BenchSettings& settings) {
+  if (mode == Mode::SH) return {1};
+  return settings.hypotheses;
+}
+
+bool sameOutcome(const RunRecord& a, const RunRecord& b) {
+  RunRecord x = a;
+  RunRecord y = b;
+  x.planningTime = y.planningTime = 0.0;
+  x.timeToFirstSolution = y.timeToFirstSolution = 0.0;
+  return x == y;
+}
+
+std::vector<RunRecord> runProblem(const Result<Problem>& problem, std::size_t problemIndex,
+                                  const std::string& problemId, const BenchSettings& settings,
+                                  const std::function<void(const RunRecord&)>& onRun) {
+  std::vector<RunRecord> out;
+  const std::string name = problem.ok() ? problem->name : "";
+  for (Mode mode : settings.modes) {
+    for (int h : hypothesisCountsFor(mode, settings)) {
+      RunRecord r = baseRecord(problemIndex, problemId, name, mode, h);
+      r = problem.ok() ? planOnce(*problem, std::move(r), settings)
+                       : errorRecord(std::move(r), problem.error().describe());
+      if (onRun) onRun(r);
+      out.push_back(std::move(r));
+    }
+  }
+  return out;
+}
+
+Result<BenchResults> runBenchmark(const std::filesystem::path& dataset, const BenchOptions& options,
+                                  const BenchProgressFn& progress) {
+  auto index = readDatasetIndex(dataset);
+  if (!index.ok()) return index.error();
+  const BenchSettings& settings = options.settings;
+  if (settings.modes.empty()) return makeError(ErrorKind::Invalid, "benchmark: no modes to run");
+  if (settings.hypotheses.empty() &&
+      std::any_of(settings.modes.begin(), settings.modes.end(), [](Mode m) { return m != Mode::SH; })) {
+    return makeError(ErrorKind::Invalid, "benchmark: no hypothesis counts to run");
+  }
+  if (options.shard.count == 0 || options.shard.index >= options.shard.count) {
+    return makeError(ErrorKind::Invalid, "benchmark: shard index must be below the shard count");
+  }
+
+  BenchResults results;
+  results.datasetName = index->name;
+  results.datasetPath = index->root.generic_string();
+  results.datasetProblems = index->problems.size();
+  results.settings = settings;
+  const int jobs = std::max(1, options.jobs);
+  results.sources.push_back(currentEnvironment(options.command, options.shard, jobs));
+
+  std::vector<std::size_t> mine;
+  for (std::size_t i = options.shard.index; i < index->problems.size(); i += options.shard.count) {
+    mine.push_back(i);
+  }
+  std::size_t runsPerProblem = 0;
+  for (Mode m : settings.modes) runsPerProblem += hypothesisCountsFor(m, settings).size();
+
+  const auto t0 = std::chrono::steady_clock::now();
+  std::mutex mutex;  // guards results.runs, the counters and the progress callback
+  BenchProgress state;
+  state.runsTotal = runsPerProblem * mine.size();
+  state.problemsTotal = mine.size();
+  std::atomic<std::size_t> next{0};
+  auto worker = [&] {
+    for (std::size_t k = next++; k < mine.size(); k = next++) {
+      const std::size_t i = mine[k];
+      const std::string id = relativeId(index->problems[i], index->root);
+      const Result<Problem> problem = readProblem(index->problems[i]);
+      if (!problem.ok() && progress) {
+        std::lock_guard<std::mutex> lock(mutex);
+        BenchProgress p = state;
+        p.problemOrdinal = k + 1;
+        p.problem = id;
+        p.loadError = problem.error().describe();
+        p.elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        progress(p);
+      }
+      std::size_t doneHere = 0;
+      auto onRun = [&](const RunRecord& r) {
+        std::lock_guard<std::mutex> lock(mutex);
+        ++state.runsDone;
+        const bool last = ++doneHere == runsPerProblem;
+        if (last) ++state.problemsDone;
+        if (!progress) return;
+        BenchProgress p = state;
+        p.problemFinished = last;
+        p.problemOrdinal = k + 1;
+        p.problem = id;
+        p.mode = r.mode;
+        p.hypotheses = r.hypotheses;
+        p.record = &r;
+        p.elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        progress(p);
+      };
+      auto records = runProblem(problem, i, id, settings, onRun);
+      std::lock_guard<std::mutex> lock(mutex);
+      for (auto& r : records) results.runs.push_back(std::move(r));
+    }
+  };
+  if (jobs == 1) {
+    worker();
+  } else {
+    std::vector<std::thread> threads;
+    for (int j = 0; j < jobs; ++j) threads.emplace_back(worker);
+    for (auto& t : threads) t.join();
+  }
+  sortRuns(results.runs, settings);
+  results.sources.back().wallTime =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return results;
+}
+
+}  // namespace hyposcope
