@@ -94,9 +94,11 @@ class ProgressBar {
                        std::string(static_cast<std::size_t>(kWidth - filled), '-') + "] " +
                        std::to_string(p.runsDone) + "/" + std::to_string(p.runsTotal) + " runs  problem " +
                        std::to_string(p.problemOrdinal) + "/" + std::to_string(p.problemsTotal) + " " +
-                       p.problem + "  " + std::string(modeName(p.mode)) + " " + std::to_string(p.hypotheses) +
-                       (p.hypotheses == 1 ? " map" : " maps") + "  " + clock(p.elapsed) + " elapsed  ETA " +
-                       clock(eta);
+                       p.problem + "  " +
+                       (tty_ ? std::string(modeName(p.mode)) + " " + std::to_string(p.hypotheses) +
+                                   (p.hypotheses == 1 ? " map" : " maps")
+                             : std::string("done")) +
+                       "  " + clock(p.elapsed) + " elapsed  ETA " + clock(eta);
     if (tty_) {
       if (line.size() < lastWidth_) line += std::string(lastWidth_ - line.size(), ' ');
       lastWidth_ = line.size();

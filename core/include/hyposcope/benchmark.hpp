@@ -101,7 +101,7 @@ struct GroupSummary {
 // Where and how a run happened; a merged result keeps one per shard.
 struct MachineInfo {
   std::string cpu;          // /proc/cpuinfo "model name"
-  unsigned cores = 0;       // logical CPUs
+  unsigned cores = 0;       // logical CPUs ("processor" entries of /proc/cpuinfo)
   std::uint64_t ramBytes = 0;  // /proc/meminfo MemTotal
   std::string hostname;
   bool operator==(const MachineInfo&) const = default;

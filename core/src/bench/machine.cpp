@@ -40,7 +40,14 @@ MachineInfo currentMachine() {
   m.cpu = procField("/proc/cpuinfo", "model name");
   if (m.cpu.empty()) m.cpu = procField("/proc/cpuinfo", "Model");  // some ARM kernels
   if (m.cpu.empty()) m.cpu = "unknown";
-  m.cores = std::thread::hardware_concurrency();
+  {
+    std::ifstream in("/proc/cpuinfo");
+    std::string line;
+    while (std::getline(in, line)) {
+      if (line.rfind("processor", 0) == 0) ++m.cores;
+    }
+  }
+  if (m.cores == 0) m.cores = std::thread::hardware_concurrency();
   const std::string mem = procField("/proc/meminfo", "MemTotal");  // "24683572 kB"
   if (!mem.empty()) {
     try {

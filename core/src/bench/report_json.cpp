@@ -12,16 +12,18 @@ namespace hyposcope {
 namespace {
 
 using nlohmann::json;
+// Written with keys in the documented order (format and version first); read order-free.
+using ojson = nlohmann::ordered_json;
 
-json number(double v) { return std::isfinite(v) ? json(v) : json(nullptr); }
+ojson number(double v) { return std::isfinite(v) ? ojson(v) : ojson(nullptr); }
 
-json sampleJson(const SampleSummary& s) {
+ojson sampleJson(const SampleSummary& s) {
   return {{"n", s.n},           {"mean", number(s.mean)}, {"stddev", number(s.stddev)},
           {"ci95", number(s.ci95)}, {"min", number(s.min)},   {"q1", number(s.q1)},
           {"median", number(s.median)}, {"q3", number(s.q3)}, {"max", number(s.max)}};
 }
 
-json runJson(const RunRecord& r) {
+ojson runJson(const RunRecord& r) {
   return {{"problem_index", r.problemIndex},
           {"problem", r.problem},
           {"name", r.name},
@@ -31,10 +33,10 @@ json runJson(const RunRecord& r) {
           {"solved", r.solved},
           {"time_limit_hit", r.timeLimitHit},
           {"planning_time", r.planningTime},
-          {"time_to_first_solution", r.timeToFirstSolution >= 0 ? json(r.timeToFirstSolution) : json(nullptr)},
-          {"path_duration", r.solved ? json(r.pathDuration) : json(nullptr)},
-          {"search_cost", r.solved ? json(r.searchCost) : json(nullptr)},
-          {"epsilon", r.solved ? json(r.epsilon) : json(nullptr)},
+          {"time_to_first_solution", r.timeToFirstSolution >= 0 ? ojson(r.timeToFirstSolution) : ojson(nullptr)},
+          {"path_duration", r.solved ? ojson(r.pathDuration) : ojson(nullptr)},
+          {"search_cost", r.solved ? ojson(r.searchCost) : ojson(nullptr)},
+          {"epsilon", r.solved ? ojson(r.epsilon) : ojson(nullptr)},
           {"expansions", r.expansions},
           {"reroute_expansions", r.rerouteExpansions},
           {"generated", r.generated},
@@ -45,7 +47,7 @@ json runJson(const RunRecord& r) {
           {"error", r.error}};
 }
 
-json sourceJson(const RunEnvironment& e) {
+ojson sourceJson(const RunEnvironment& e) {
   return {{"machine",
            {{"cpu", e.machine.cpu},
             {"cores", e.machine.cores},
@@ -207,31 +209,31 @@ RunEnvironment parseSource(FieldReader& f, const json& j, const std::string& whe
 }  // namespace
 
 std::string benchJson(const BenchResults& results) {
-  json j;
+  ojson j;
   j["format"] = kBenchFormat;
   j["version"] = kBenchFormatVersion;
   j["dataset"] = {{"name", results.datasetName},
                   {"path", results.datasetPath},
                   {"problems", results.datasetProblems}};
-  json modes = json::array();
+  ojson modes = ojson::array();
   for (Mode m : results.settings.modes) modes.push_back(std::string(modeName(m)));
   j["settings"] = {{"modes", modes},
                    {"hypotheses", results.settings.hypotheses},
                    {"time_limit", results.settings.timeLimit},
                    {"epsilon", results.settings.epsilon}};
   j["timing_comparable"] = results.timingComparable();
-  json& sources = j["sources"] = json::array();
+  ojson& sources = j["sources"] = ojson::array();
   for (const RunEnvironment& e : results.sources) sources.push_back(sourceJson(e));
-  json& runs = j["runs"] = json::array();
+  ojson& runs = j["runs"] = ojson::array();
   for (const RunRecord& r : results.runs) runs.push_back(runJson(r));
-  json& summary = j["summary"] = json::array();
+  ojson& summary = j["summary"] = ojson::array();
   for (const GroupSummary& g : summarizeRuns(results.runs, results.settings)) {
     summary.push_back({{"mode", std::string(modeName(g.mode))},
                        {"hypotheses", g.hypotheses},
                        {"runs", g.runs},
                        {"solved", g.solved},
                        {"errors", g.errors},
-                       {"success_rate", g.runs ? json(static_cast<double>(g.solved) / static_cast<double>(g.runs)) : json(nullptr)},
+                       {"success_rate", g.runs ? ojson(static_cast<double>(g.solved) / static_cast<double>(g.runs)) : ojson(nullptr)},
                        {"time_limit_hits", g.timeLimitHits},
                        {"planning_time", sampleJson(g.planningTime)},
                        {"path_duration", sampleJson(g.pathDuration)},
