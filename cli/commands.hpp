@@ -14,5 +14,6 @@ int runGen(const Argv& args);   // gen (datasets)
 int runTrace(const Argv& args);  // trace info/export/bookmark(s)/state/diff FILE
 int runRender(const Argv& args);  // render TRACE --step K -o OUT
 int runFigure(const Argv& args);  // figure PROBLEM --modes ... -o OUT
+int runBench(const Argv& args);  // bench DATASET, bench merge DIR...
 
 }  // namespace hyposcope::cli
