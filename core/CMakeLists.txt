@@ -10,3 +10,11 @@ target_compile_definitions(hyposcope_core PRIVATE
   HYPOSCOPE_VERSION="${PROJECT_VERSION}"
   HYPOSCOPE_GIT_REV="${HYPOSCOPE_GIT_REV}"
   HYPOSCOPE_BUILD_TYPE="${CMAKE_BUILD_TYPE}")
+
+# The dataset generator must write the same bytes on every machine (docs/datasets.md,
+# "Reproducibility"): no fused multiply-add contraction, which GCC applies by default wherever the
+# target has FMA (aarch64, or x86-64 built with -march=native).
+if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+  file(GLOB HYPOSCOPE_GEN_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/gen/*.cpp)
+  set_source_files_properties(${HYPOSCOPE_GEN_SOURCES} PROPERTIES COMPILE_OPTIONS "-ffp-contract=off")
+endif()

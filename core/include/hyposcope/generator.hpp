@@ -6,10 +6,16 @@
 #include <array>
 #include <cstdint>
 #include <filesystem>
+#include <functional>
+#include <iosfwd>
+#include <optional>
+#include <set>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "hyposcope/cost_map.hpp"
+#include "hyposcope/params.hpp"
 #include "hyposcope/problem.hpp"
 #include "hyposcope/result.hpp"
 
@@ -54,13 +60,28 @@ struct PerceptionParams {
   double radiusSigma = 0.15;        // m, per-cycle erosion/dilation of each obstacle
   double shiftSigma = 0.25;         // m, per-cycle state-estimation shift of older maps
   double rotationSigma = 0.010;     // rad, per-cycle state-estimation rotation of older maps
+  // Cells within this distance of the robot are cleared of obstacles (the robot stands on them,
+  // as costmap_2d's footprint clearing does). 0 = off.
+  double footprintClear = 0.0;      // m
+  // Grid ground truth (imported maps) only: obstacle cells are split into pieces at most
+  // pieceSize across, each detected with obstacleDetection per cycle; phantom blobs also appear
+  // on free ground at freePhantomDensity per 1000 m^2 of sensed area and cycle.
+  double obstacleDetection = 0.9;
+  double pieceSize = 2.0;           // m
+  double freePhantomDensity = 0.0;  // blobs per 1000 m^2
+  // Crop each written map to the cells the sensor saw (plus the cleared footprint), with the
+  // origin moved so every cell keeps its world position. 0 = write the whole grid.
+  int cropToSensed = 0;
 };
 
 struct DriveParams {
-  int cycles = 8;               // planning cycles along the drive
+  int cycles = 8;               // planning cycles along the drive (at most)
   double cycleSpacing = 6.0;    // m driven between cycles
-  double goalAheadMin = 30.0;   // m
+  double firstCycleAt = 2.0;    // m along the route of the first cycle
+  double goalAheadMin = 30.0;   // m along the route ahead of the robot
   double goalAheadMax = 80.0;   // m
+  double goalTolerance = 2.0;   // m, goal region radius
+  double startSpeed = 1.0;      // m/s, the robot's speed at the start state
   int hypotheses = 3;           // newest maps per problem
 };
 
@@ -71,20 +92,96 @@ struct GeneratorParams {
   PerceptionParams perception;
   DriveParams drive;
   int drives = 1;
+  int maxProblems = 0;  // stop after this many problems (0 = every problem of every drive)
+  VehicleParams vehicle;  // written into every problem (the planner's defaults unless changed)
+  LatticeParams lattice;
 };
 
+// ---- Declared parameters (names as in generator.json and `gen --set NAME=VALUE`)
+struct GeneratorParamSpec {
+  std::string name;  // "perception.sensor_range"
+  std::string unit;
+  std::string help;
+  double min = 0.0;
+  double max = 0.0;
+  bool integer = false;
+  std::function<double(const GeneratorParams&)> get;
+  std::function<void(GeneratorParams&, double)> set;
+};
+[[nodiscard]] const std::vector<GeneratorParamSpec>& generatorParamSpecs();
+// Sets one parameter by name after checking its range; the error names the parameter.
+[[nodiscard]] Result<void> setGeneratorParam(GeneratorParams& params, std::string_view name, double value);
+// Parses "NAME=VALUE[,NAME=VALUE...]" and applies every assignment.
+[[nodiscard]] Result<void> applyGeneratorSettings(GeneratorParams& params, std::string_view settings);
+
+// ---- The field model
 [[nodiscard]] Field generateField(const FieldParams& params, std::uint64_t seed);
 // The map the robot builds at one cycle, seen from `robot` (x, y, heading). `driftPose` is the
 // state-estimation error of that cycle, applied to the map's origin (shift and rotation).
 [[nodiscard]] CostMap perceive(const Field& field, const PerceptionParams& params, const Pose2& robot,
                                const Pose2& drift, std::uint64_t seed, int cycle);
 
-// Generates a dataset folder: index.json, problem files and map files (ROS YAML + PNG).
-// Progress lines go to `progress` when given.
+// ---- The grid model: any cost map as ground truth (imported ROS and Moving AI maps).
+// Precomputes the obstacle pieces and costly patches of a truth map once per drive.
+class GridTruth {
+ public:
+  struct Piece {
+    std::vector<std::uint32_t> cells;     // indices into the truth grid
+    std::vector<std::uint32_t> boundary;  // cells of the piece next to a cell outside the class
+    std::vector<float> depth;  // per cell of `cells`: m from its centre to the outline
+    float maxDepth = 0.0f;     // the piece's core, which erosion never removes
+  };
+  [[nodiscard]] static GridTruth build(CostMap truth, double pieceSize);
+  [[nodiscard]] const CostMap& truth() const { return truth_; }
+  [[nodiscard]] const std::vector<Piece>& obstacles() const { return obstacles_; }
+  [[nodiscard]] const std::vector<Piece>& patches() const { return patches_; }
+
+ private:
+  CostMap truth_;
+  std::vector<Piece> obstacles_;  // lethal cells
+  std::vector<Piece> patches_;    // costly cells (1..253)
+};
+[[nodiscard]] CostMap perceiveGrid(const GridTruth& truth, const PerceptionParams& params, const Pose2& robot,
+                                   const Pose2& drift, std::uint64_t seed, int cycle);
+
+// ---- Datasets
+struct GenerateOptions {
+  // Write only these problems (names without the dataset prefix, e.g. "d03_c17") and the maps
+  // they use; index.json and generator.json are then not written. Empty = everything.
+  std::set<std::string> only;
+  std::ostream* progress = nullptr;  // one line per problem
+};
+
+// Generates a dataset folder: index.json, generator.json (every parameter and seed), problem
+// files and map files (ROS YAML + PNG).
 [[nodiscard]] Result<DatasetIndex> generateDataset(const GeneratorParams& params, const std::filesystem::path& folder,
                                                    std::ostream* progress = nullptr);
+[[nodiscard]] Result<DatasetIndex> generateDataset(const GeneratorParams& params, const std::filesystem::path& folder,
+                                                   const GenerateOptions& options);
 
-// The parameters of the bundled demo dataset (datasets/demo).
+// The parameters of the bundled datasets (datasets/demo, datasets/field221).
 [[nodiscard]] GeneratorParams demoParams();
+[[nodiscard]] GeneratorParams field221Params();
+
+// ---- Importers: a map file as ground truth.
+struct ImportSource {
+  std::filesystem::path map;          // ROS .yaml or Moving AI .map
+  std::optional<std::filesystem::path> scen;  // Moving AI scenarios: one problem per start/goal pair
+  double resolution = 1.0;            // m/cell of a Moving AI map
+  double clearance = 0.3;             // m of free space required beyond the vehicle's half width
+  int limit = 0;                      // at most this many scenario problems (0 = all)
+};
+struct ImportReport {
+  DatasetIndex index;
+  int scenarios = 0;         // rows read from the .scen
+  int skipped = 0;           // rows that gave no problem
+  std::vector<std::string> skipReasons;  // "line 12: start not drivable", at most 20 kept
+  double routeLength = 0.0;  // m, the drive's route (without --scen)
+};
+// The importer's defaults: the perception model of field221 with phantoms on free ground.
+[[nodiscard]] GeneratorParams importParams();
+[[nodiscard]] Result<ImportReport> generateFromMap(const GeneratorParams& params, const ImportSource& source,
+                                                   const std::filesystem::path& folder,
+                                                   std::ostream* progress = nullptr);
 
 }  // namespace hyposcope

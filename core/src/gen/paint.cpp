@@ -54,4 +54,50 @@ void paintDisc(CostMap& map, double lx, double ly, double radius, std::uint8_t c
   }
 }
 
+std::vector<std::pair<std::size_t, std::uint8_t>> cellsWithin(const CostMap& map, double lx, double ly,
+                                                              double radius) {
+  std::vector<std::pair<std::size_t, std::uint8_t>> out;
+  if (!(radius > 0.0)) return out;
+  const double r = map.resolution();
+  const int x0 = std::max(0, static_cast<int>(std::floor((lx - radius) / r)));
+  const int x1 = std::min(map.width() - 1, static_cast<int>(std::floor((lx + radius) / r)));
+  const int y0 = std::max(0, static_cast<int>(std::floor((ly - radius) / r)));
+  const int y1 = std::min(map.height() - 1, static_cast<int>(std::floor((ly + radius) / r)));
+  for (int cy = y0; cy <= y1; ++cy) {
+    for (int cx = x0; cx <= x1; ++cx) {
+      const double px = (cx + 0.5) * r - lx;
+      const double py = (cy + 0.5) * r - ly;
+      if (px * px + py * py > radius * radius) continue;
+      const std::size_t i = static_cast<std::size_t>(cy) * map.width() + cx;
+      out.emplace_back(i, map.data()[i]);
+    }
+  }
+  return out;
+}
+
+namespace {
+
+double wrapAngle(double a) {
+  while (a > M_PI) a -= 2 * M_PI;
+  while (a < -M_PI) a += 2 * M_PI;
+  return a;
+}
+
+}  // namespace
+
+void maskToSensor(CostMap& map, const PerceptionParams& p, const Pose2& robot) {
+  const double r = map.resolution();
+  const double range2 = p.sensorRange * p.sensorRange;
+  for (int cy = 0; cy < map.height(); ++cy) {
+    for (int cx = 0; cx < map.width(); ++cx) {
+      const double dx = (cx + 0.5) * r - robot.x;
+      const double dy = (cy + 0.5) * r - robot.y;
+      const double d2 = dx * dx + dy * dy;
+      bool visible = d2 <= range2;
+      if (visible && d2 > 4.0) visible = std::abs(wrapAngle(std::atan2(dy, dx) - robot.yaw)) <= p.fieldOfView / 2;
+      if (!visible) map.mutableData()[static_cast<std::size_t>(cy) * map.width() + cx] = kUnknownCost;
+    }
+  }
+}
+
 }  // namespace hyposcope::gen

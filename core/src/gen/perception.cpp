@@ -8,16 +8,6 @@
 
 namespace hyposcope {
 
-namespace {
-
-double wrapAngle(double a) {
-  while (a > M_PI) a -= 2 * M_PI;
-  while (a < -M_PI) a += 2 * M_PI;
-  return a;
-}
-
-}  // namespace
-
 CostMap perceive(const Field& field, const PerceptionParams& p, const Pose2& robot, const Pose2& drift,
                  std::uint64_t seed, int cycle) {
   const CostMap& truth = field.truth;
@@ -30,6 +20,9 @@ CostMap perceive(const Field& field, const PerceptionParams& p, const Pose2& rob
   origin.yaw = drift.yaw;
   CostMap map = CostMap::create(truth.width(), truth.height(), truth.resolution(), origin).value();
   gen::paintTerrain(map, field.params.terrainAmplitude, seed);
+  // The ground under the robot, kept to be restored after the obstacles are painted.
+  const std::vector<std::pair<std::size_t, std::uint8_t>> footprint =
+      gen::cellsWithin(map, robot.x, robot.y, p.footprintClear);
 
   for (std::size_t i = 0; i < field.objects.size(); ++i) {
     const FieldObject& o = field.objects[i];
@@ -58,19 +51,8 @@ CostMap perceive(const Field& field, const PerceptionParams& p, const Pose2& rob
     }
   }
 
-  // Sensor range and field of view around the robot's true pose; unknown beyond.
-  const double r = map.resolution();
-  const double range2 = p.sensorRange * p.sensorRange;
-  for (int cy = 0; cy < map.height(); ++cy) {
-    for (int cx = 0; cx < map.width(); ++cx) {
-      const double dx = (cx + 0.5) * r - robot.x;
-      const double dy = (cy + 0.5) * r - robot.y;
-      const double d2 = dx * dx + dy * dy;
-      bool visible = d2 <= range2;
-      if (visible && d2 > 4.0) visible = std::abs(wrapAngle(std::atan2(dy, dx) - robot.yaw)) <= p.fieldOfView / 2;
-      if (!visible) map.mutableData()[static_cast<std::size_t>(cy) * map.width() + cx] = kUnknownCost;
-    }
-  }
+  for (const auto& [index, cost] : footprint) map.mutableData()[index] = cost;
+  gen::maskToSensor(map, p, robot);
   return map;
 }
 
