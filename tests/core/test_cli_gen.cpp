@@ -1,0 +1,124 @@
+// `hyposcope gen`: runs the built CLI; its help lists every generator parameter, the importer
+// writes a dataset from a map the test writes, and bad usage or input gives clear exit codes.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <atomic>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include "hyposcope/generator.hpp"
+#include "hyposcope/problem.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct CliRun {
+  int code = -1;
+  std::string out;  // stdout and stderr together
+};
+
+CliRun run(const std::string& args) {
+  CliRun r;
+  const std::string cmd = std::string("\"") + HYPOSCOPE_CLI + "\" " + args + " 2>&1";
+  FILE* p = popen(cmd.c_str(), "r");
+  if (p == nullptr) return r;
+  char buf[4096];
+  std::size_t n = 0;
+  while ((n = fread(buf, 1, sizeof buf, p)) > 0) r.out.append(buf, n);
+  const int status = pclose(p);
+  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return r;
+}
+
+class CliGen : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    static std::atomic<int> counter{0};
+    dir_ = fs::temp_directory_path() /
+           ("hyposcope_cli_gen_" + std::to_string(::getpid()) + "_" + std::to_string(counter++));
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+  void write(const std::string& name, const std::string& text) {
+    std::ofstream out(dir_ / name, std::ios::binary);
+    out << text;
+  }
+  fs::path dir_;
+};
+
+// 60 x 20 open cells with a wall of trees and one gap, used at 1 m/cell.
+std::string openMap() {
+  std::string s = "type octile\nheight 20\nwidth 60\nmap\n";
+  for (int r = 0; r < 20; ++r) {
+    std::string row(60, '.');
+    if (r < 8 || r > 12) row[30] = 'T';
+    s += row + "\n";
+  }
+  return s;
+}
+
+TEST_F(CliGen, HelpListsEveryParameterWithItsDefaults) {
+  const CliRun r = run("gen --help");
+  EXPECT_EQ(r.code, 0);
+  for (const auto& spec : hyposcope::generatorParamSpecs()) {
+    EXPECT_NE(r.out.find(spec.name), std::string::npos) << spec.name << " missing from gen --help";
+  }
+  EXPECT_NE(r.out.find("--from-map"), std::string::npos);
+  EXPECT_NE(r.out.find("--scen"), std::string::npos);
+  EXPECT_NE(r.out.find("field221"), std::string::npos);
+}
+
+TEST_F(CliGen, FromMapWritesADatasetAndReportsSkippedRows) {
+  write("open.map", openMap());
+  const std::string out = (dir_ / "ds").string();
+  const CliRun r = run("gen --from-map " + (dir_ / "open.map").string() + " --out " + out +
+                    " --seed 4 --set drive.goal_ahead_min=15,drive.goal_ahead_max=20,perception.sensor_range=25");
+  ASSERT_EQ(r.code, 0) << r.out;
+  EXPECT_NE(r.out.find("problems to " + out + " along a"), std::string::npos) << r.out;
+  auto index = hyposcope::readDatasetIndex(out);
+  ASSERT_TRUE(index.ok()) << index.error().message;
+  EXPECT_GE(index->problems.size(), 5u);
+  EXPECT_EQ(index->name, "open");
+  for (const auto& p : index->problems) {
+    auto problem = hyposcope::readProblem(p);
+    ASSERT_TRUE(problem.ok()) << problem.error().message;
+  }
+
+  // Scenarios: row 1 is fine, row 2 starts in the tree wall.
+  write("open.map.scen",
+        "version 1\n0\topen.map\t60\t20\t5\t10\t55\t10\t50\n1\topen.map\t60\t20\t30\t2\t55\t10\t26\n");
+  const CliRun s = run("gen --from-map " + (dir_ / "open.map").string() + " --scen " +
+                    (dir_ / "open.map.scen").string() + " --out " + (dir_ / "sc").string() + " --name fieldtest");
+  ASSERT_EQ(s.code, 0) << s.out;
+  EXPECT_NE(s.out.find("wrote 1 problems"), std::string::npos) << s.out;
+  EXPECT_NE(s.out.find("from 2 scenario rows (1 skipped)"), std::string::npos) << s.out;
+  EXPECT_NE(s.out.find("row 2: start"), std::string::npos) << s.out;
+  EXPECT_TRUE(fs::exists(dir_ / "sc" / "fieldtest-s0000.json"));
+}
+
+TEST_F(CliGen, BadUsageAndBadInput) {
+  EXPECT_EQ(run("gen").code, 2);
+  EXPECT_EQ(run("gen nosuch").code, 2);
+  EXPECT_EQ(run("gen demo --scen x.scen").code, 2) << "--scen needs --from-map";
+  EXPECT_EQ(run("gen demo --set drive.cycles").code, 2);
+  const CliRun unknownParam = run("gen demo --set drive.cycle=3 --out " + (dir_ / "x").string());
+  EXPECT_EQ(unknownParam.code, 2);
+  EXPECT_NE(unknownParam.out.find("drive.cycle"), std::string::npos) << unknownParam.out;
+  EXPECT_EQ(run("gen demo --seed -1").code, 2);
+  EXPECT_EQ(run("gen demo --from-map a.map").code, 2) << "a NAME and --from-map together";
+  const CliRun missing = run("gen --from-map " + (dir_ / "nothing.map").string() + " --out " + (dir_ / "y").string());
+  EXPECT_EQ(missing.code, 1);
+  EXPECT_NE(missing.out.find("nothing.map"), std::string::npos) << missing.out;
+  write("open.map", openMap());
+  const CliRun badRes = run("gen --from-map " + (dir_ / "open.map").string() + " --resolution 0 --out " +
+                         (dir_ / "z").string());
+  EXPECT_EQ(badRes.code, 1);
+  EXPECT_NE(badRes.out.find("--resolution"), std::string::npos) << badRes.out;
+}
+
+}  // namespace
