@@ -44,7 +44,9 @@ Options:
   --set K=V[,K=V]   override generator parameters (listed below)
   --help            this text
 
-Parameters (defaults for demo / field221 / the importers):
+Parameters (defaults for demo / field221 / the importers). field.*, dataset.*, rock_detection
+and tree_detection act on generated fields only; obstacle_detection, piece_size and
+free_phantom_density on imported maps only; the rest on both.
 )";
 
 std::string num(double v) {
@@ -60,7 +62,7 @@ void printParams(std::ostream& os) {
   for (const auto& s : generatorParamSpecs()) {
     std::ostringstream defaults;
     defaults << num(s.get(demo)) << " / " << num(s.get(field)) << " / " << num(s.get(imp));
-    os << "  " << std::left << std::setw(32) << s.name << std::setw(22) << defaults.str()
+    os << "  " << std::left << std::setw(32) << s.name << std::setw(24) << defaults.str() << " "
        << (s.unit.empty() ? "" : "[" + s.unit + "] ") << s.help << "\n";
   }
 }

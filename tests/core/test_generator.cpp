@@ -271,10 +271,22 @@ TEST(Generator, ShippedField221ProblemsAreWhatTheGeneratorWrites) {
   EXPECT_EQ(record["params"], gen::paramsToJson(field221Params()));
   EXPECT_EQ(record["seed"].get<std::uint64_t>(), field221Params().seed);
   EXPECT_EQ(record["problems"].get<int>(), 221);
-  EXPECT_TRUE(record["skipped"].empty());
   auto shippedIndex = readDatasetIndex(shipped);
   ASSERT_TRUE(shippedIndex.ok()) << shippedIndex.error().message;
   EXPECT_EQ(shippedIndex->problems.size(), 221u);
+  // Cycles the generator skipped are not shipped, and regenerating one writes nothing.
+  ASSERT_FALSE(record["skipped"].empty());
+  for (const auto& why : record["skipped"]) {
+    const std::string id = why.get<std::string>().substr(0, 7);
+    EXPECT_FALSE(fs::exists(shipped / ("field221-" + id + ".json"))) << id;
+  }
+  GenerateOptions one;
+  one.only = {record["skipped"][0].get<std::string>().substr(0, 7)};
+  const fs::path skippedOut = tempDir("field221_skipped");
+  auto none = generateDataset(field221Params(), skippedOut, one);
+  ASSERT_TRUE(none.ok());
+  EXPECT_TRUE(none->problems.empty());
+  fs::remove_all(skippedOut);
   // Every problem's maps are shipped, and the whole folder stays under 10 MB.
   std::uintmax_t bytes = 0;
   for (const auto& f : filesUnder(shipped)) bytes += fs::file_size(shipped / f);

@@ -92,7 +92,7 @@ struct GeneratorParams {
   PerceptionParams perception;
   DriveParams drive;
   int drives = 1;
-  int maxProblems = 0;  // stop after this many problems (0 = every problem of every drive)
+  int maxProblems = 0;  // stop after writing this many problems (0 = every problem of every drive)
   VehicleParams vehicle;  // written into every problem (the planner's defaults unless changed)
   LatticeParams lattice;
 };
@@ -147,7 +147,8 @@ class GridTruth {
 // ---- Datasets
 struct GenerateOptions {
   // Write only these problems (names without the dataset prefix, e.g. "d03_c17") and the maps
-  // they use; index.json and generator.json are then not written. Empty = everything.
+  // they use; index.json and generator.json are then not written, and dataset.max_problems does
+  // not apply (a listed problem past the dataset's end is written too). Empty = everything.
   std::set<std::string> only;
   std::ostream* progress = nullptr;  // one line per problem
 };

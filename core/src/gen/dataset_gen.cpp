@@ -70,11 +70,12 @@ Result<DatasetIndex> generateDataset(const GeneratorParams& params, const std::f
   gen::DriveTally tally;
   nlohmann::json drivesRecord = nlohmann::json::array();
   for (int d = 0; d < params.drives; ++d) {
-    if (params.maxProblems > 0 && tally.candidates >= params.maxProblems) break;
+    if (options.only.empty() && params.maxProblems > 0 && tally.problems >= params.maxProblems) break;
     const std::uint64_t seed = Rng::derive(params.seed, 0xD21FE, static_cast<std::uint64_t>(d)).next();
     const Field field = generateField(params.field, seed);
     const std::vector<gen::DriveCycle> cycles = gen::planDrive(field.route, params, seed);
     const std::size_t before = tally.written.size();
+    const std::size_t skippedBefore = tally.skipped.size();
     auto perceiveCycle = [&](int c) {
       return perceive(field, params.perception, cycles[c].robot, cycles[c].drift, seed, c);
     };
@@ -87,7 +88,8 @@ Result<DatasetIndex> generateDataset(const GeneratorParams& params, const std::f
                             {"seed", seed},
                             {"route_length", gen::routeLength(field.route)},
                             {"cycles", cycles.size()},
-                            {"problems", tally.written.size() - before}});
+                            {"problems", tally.written.size() - before},
+                            {"skipped", tally.skipped.size() - skippedBefore}});
   }
   if (!options.only.empty()) return index;
   if (auto w = writeDatasetIndex(index); !w.ok()) return w.error();

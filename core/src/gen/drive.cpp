@@ -8,6 +8,7 @@
 #include "../io/json_io.hpp"
 #include "hyposcope/map_io.hpp"
 #include "hyposcope/rng.hpp"
+#include "hyposcope/planner.hpp"
 #include "hyposcope/search_space.hpp"
 
 namespace hyposcope::gen {
@@ -92,6 +93,32 @@ Validity validInMap(const Problem& problem, const CostMap& map, std::string& why
     why = "no collision-free lattice state in the goal region of the primary map";
     return Validity::BadGoal;
   }
+  // The robot must be able to move: some edge out of the start is usable in the primary map
+  // (a phantom just ahead, inside the stopping distance, leaves none).
+  std::vector<EdgeEval> edges;
+  space->successors(space->startState(), edges);
+  if (std::none_of(edges.begin(), edges.end(), [](const EdgeEval& e) { return e.usableIn(0); })) {
+    why = "no edge out of the start is usable in the primary map (an obstacle within stopping distance)";
+    return Validity::BadStart;
+  }
+  // And the goal region must be connected to the start through the primary map's free space
+  // (the planner's own 2D reachability bound; kinodynamic solvability is not checked).
+  space->prepareHeuristic(FreeSpace::Primary);
+  if (!std::isfinite(space->heuristic(space->startState(), FreeSpace::Primary))) {
+    why = "the goal region is not connected to the start through the primary map's free space";
+    return Validity::BadGoal;
+  }
+  // Last, the lattice search itself in the primary map, with a fixed expansion budget (so the
+  // verdict is the same on every machine): a problem whose search space is exhausted has no path.
+  // A search that runs out of budget is kept (it is only slow).
+  StopCondition stop;
+  stop.maxExpansions = kSolvableBudget;
+  const SolveResult r = makePlanner(Mode::SH)->solve(p, stop, nullptr);
+  if (r.status == SolveStatus::NoPath) {
+    why = "the lattice search in the primary map is exhausted after " + std::to_string(r.stats.expansions) +
+          " expansions: the vehicle cannot get from the start to the goal";
+    return Validity::BadStart;
+  }
   return Validity::Valid;
 }
 
@@ -145,8 +172,7 @@ Result<void> writeDriveProblems(const GeneratorParams& params, const Route& rout
   };
   Rng goalRng = Rng::derive(driveSeed, 0x60A1);
   for (int k = hyps - 1; k < static_cast<int>(cycles.size()); ++k) {
-    if (params.maxProblems > 0 && tally.candidates >= params.maxProblems) break;
-    ++tally.candidates;
+    if (options.only.empty() && params.maxProblems > 0 && tally.problems >= params.maxProblems) break;
     const double ahead = goalRng.uniform(params.drive.goalAheadMin, params.drive.goalAheadMax);
     const std::string id = cycleName(drive, k);
     if (!options.only.empty() && !options.only.count(id)) continue;
@@ -169,6 +195,7 @@ Result<void> writeDriveProblems(const GeneratorParams& params, const Route& rout
     if (auto w = writeProblem(*p, file); !w.ok()) return w.error();
     index.problems.push_back(std::filesystem::absolute(file));
     tally.written.push_back(file.filename().string());
+    ++tally.problems;
     if (options.progress) *options.progress << "gen: " << p->name << " (" << hyps << " maps)\n";
   }
   return {};

@@ -48,8 +48,12 @@ struct DriveCycle {
                                                       double goalAhead, const CostMap& primary,
                                                       const std::vector<std::string>& mapPaths, std::string& why);
 
-// Whether the start footprint is free in `map` and some lattice state of the goal region is (the
-// planner's own checks); `why` says what failed.
+// Whether the problem is valid in `map` as its primary map: the start footprint is free, some
+// edge out of the start is usable, some lattice state of the goal region is free, the goal region
+// is connected to the start through free space (the planner's own tests and 2D reachability
+// bound), and an SH search of kSolvableBudget expansions is not exhausted without a path.
+// `why` says what failed.
+inline constexpr std::uint64_t kSolvableBudget = 5000;
 enum class Validity { Valid, BadStart, BadGoal };
 [[nodiscard]] Validity validInMap(const Problem& problem, const CostMap& map, std::string& why);
 
@@ -69,16 +73,17 @@ class MapWriter {
   std::map<std::string, bool> written_;
 };
 
-// What one drive wrote, and the running problem count of the dataset (for maxProblems).
+// What the drives wrote, and the running problem count of the dataset (for maxProblems).
 struct DriveTally {
-  int candidates = 0;  // problems considered so far in the dataset, written or skipped
+  int problems = 0;  // problems written so far in the dataset
   std::vector<std::string> written;  // problem file names of this drive
   nlohmann::json skipped = nlohmann::json::array();  // "d00_c05: why"
 };
 
 // Writes the problems of one drive: cycle k >= hypotheses - 1 gives problem "<name>-dDD_cKK" on
 // the maps of cycles k, k-1, ... (perceived on demand by `perceiveCycle` and written once each).
-// Problems not in options.only (when set) are drawn but not written.
+// Problems not in options.only (when set) are drawn but not written; maxProblems then does not
+// apply (deciding where the dataset ends would need every earlier problem validated).
 [[nodiscard]] Result<void> writeDriveProblems(const GeneratorParams& params, const Route& route,
                                               const std::vector<DriveCycle>& cycles, int drive,
                                               std::uint64_t driveSeed,
