@@ -171,6 +171,14 @@ TEST(Generator, ParameterTableRoundTripsAndChecksRanges) {
   EXPECT_FALSE(applyGeneratorSettings(g, "drive.cycles=5,").ok()) << "a trailing comma is an empty item";
 }
 
+TEST(Generator, DocsDescribeEveryParameter) {
+  const std::string doc = slurp(fs::path(HYPOSCOPE_SOURCE_DIR) / "docs" / "datasets.md");
+  ASSERT_FALSE(doc.empty());
+  for (const auto& s : generatorParamSpecs()) {
+    EXPECT_NE(doc.find("| `" + s.name + "` |"), std::string::npos) << s.name << " has no row in docs/datasets.md";
+  }
+}
+
 TEST(Generator, GeneratedProblemsAreValidInTheirPrimaryMap) {
   const fs::path out = tempDir("valid");
   auto index = generateDataset(smallParams(), out);
