@@ -23,7 +23,7 @@ the dataset's generator.json. docs/datasets.md describes the models.
 
 Datasets:
   demo              the bundled demo dataset (datasets/demo): one drive, 4 problems, 3 maps each
-  field221          the bundled benchmark (datasets/field221): 221 problems from 9 drives over
+  field221          the bundled benchmark (datasets/field221): 221 problems from 8 drives over
                     seeded 120 m x 120 m fields, 3 maps each
 
 Importers (the map is the ground truth; the perception model makes the successive maps):

@@ -262,12 +262,12 @@ TEST(Generator, ShippedField221ProblemsAreWhatTheGeneratorWrites) {
   ASSERT_TRUE(fs::exists(shipped / "index.json"));
   const fs::path out = tempDir("field221");
   GenerateOptions options;
-  options.only = {"d00_c02", "d04_c17", "d08_c04"};
+  options.only = {"d00_c02", "d04_c17", "d07_c05"};
   auto index = generateDataset(field221Params(), out, options);
   ASSERT_TRUE(index.ok()) << index.error().message;
   ASSERT_EQ(index->problems.size(), 3u);
   const auto files = filesUnder(out);
-  EXPECT_EQ(files.size(), 3u + 2u * 9u) << "3 problems on 9 maps (d00: c00-c02, d04: c15-c17, d08: c02-c04)";
+  EXPECT_EQ(files.size(), 3u + 2u * 9u) << "3 problems on 9 maps (d00: c00-c02, d04: c15-c17, d07: c03-c05)";
   for (const auto& f : files) {
     ASSERT_TRUE(fs::exists(shipped / f)) << f << " is generated but not shipped";
     EXPECT_EQ(slurp(out / f), slurp(shipped / f)) << f << " differs from the generator's output";

@@ -41,6 +41,10 @@ struct FieldParams {
   double gapWidth = 4.0;      // m, width of a choke point
   double terrainAmplitude = 50.0;  // max smooth terrain cost
   double clearRadius = 3.0;   // m kept free around the drive route's waypoints
+  // 0: the route wanders across the field and clearRadius cuts its own lane through any wall it
+  // crosses. 1: the route steers through a gap of each wall, as a robot drives through the
+  // field's choke points.
+  int routeThroughGaps = 0;
 };
 
 struct Field {

@@ -41,6 +41,7 @@ GeneratorParams field221Params() {
   g.drive.goalAheadMax = 80.0;
   g.drive.hypotheses = 3;
   g.field.clearRadius = 2.0;
+  g.field.routeThroughGaps = 1;
   g.perception.footprintClear = 1.5;
   return g;
 }

@@ -80,6 +80,8 @@ const std::vector<GeneratorParamSpec>& generatorParamSpecs() {
                      "highest smooth terrain cost (sum of 4 long waves, lower half free)"));
     s.push_back(spec("field.clear_radius", "m", 0, 100, &G::field, &FieldParams::clearRadius,
                      "no rock or tree within this distance of the drive route"));
+    s.push_back(spec("field.route_through_gaps", "", 0, 1, &G::field, &FieldParams::routeThroughGaps,
+                     "1 = the route steers through a gap of each wall (0 = it wanders and cuts its own lane)"));
     s.push_back(spec("perception.sensor_range", "m", 0.5, 10000, &G::perception, &PerceptionParams::sensorRange,
                      "beyond it the map is unknown"));
     s.push_back(spec("perception.field_of_view", "rad", 0.01, 6.2832, &G::perception,
