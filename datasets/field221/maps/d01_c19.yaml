@@ -1,0 +1,9 @@
+# written by hyposcope; see docs/formats.md, "ROS maps"
+image: "d01_c19.png"
+mode: raw
+resolution: 0.25
+origin: [5.47880231384508, -2.6535658333170073, 0.05754401573891426]
+negate: 0
+occupied_thresh: 0.65
+free_thresh: 0.196
+hyposcope_raw_costs: 1  # pixel values are hyposcope costs 0..255, not occupancy 0..100

@@ -1,0 +1,9 @@
+# written by hyposcope; see docs/formats.md, "ROS maps"
+image: "d01_c24.png"
+mode: raw
+resolution: 0.25
+origin: [4.365072717614657, -1.9765327084909405, 0.04270115905383137]
+negate: 0
+occupied_thresh: 0.65
+free_thresh: 0.196
+hyposcope_raw_costs: 1  # pixel values are hyposcope costs 0..255, not occupancy 0..100

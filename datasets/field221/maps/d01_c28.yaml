@@ -1,0 +1,9 @@
+# written by hyposcope; see docs/formats.md, "ROS maps"
+image: "d01_c28.png"
+mode: raw
+resolution: 0.25
+origin: [4.414271570917962, -2.3632859204663443, 0.043028587713150504]
+negate: 0
+occupied_thresh: 0.65
+free_thresh: 0.196
+hyposcope_raw_costs: 1  # pixel values are hyposcope costs 0..255, not occupancy 0..100

@@ -1,0 +1,9 @@
+# written by hyposcope; see docs/formats.md, "ROS maps"
+image: "d02_c05.png"
+mode: raw
+resolution: 0.25
+origin: [-0.10501514295151093, -1.5398247456845693, 0.03318334077380584]
+negate: 0
+occupied_thresh: 0.65
+free_thresh: 0.196
+hyposcope_raw_costs: 1  # pixel values are hyposcope costs 0..255, not occupancy 0..100

@@ -1,0 +1,9 @@
+# written by hyposcope; see docs/formats.md, "ROS maps"
+image: "d02_c20.png"
+mode: raw
+resolution: 0.25
+origin: [-1.2086937372372177, -2.499139044377958, 0.0243112938243673]
+negate: 0
+occupied_thresh: 0.65
+free_thresh: 0.196
+hyposcope_raw_costs: 1  # pixel values are hyposcope costs 0..255, not occupancy 0..100

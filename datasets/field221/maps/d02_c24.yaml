@@ -1,0 +1,9 @@
+# written by hyposcope; see docs/formats.md, "ROS maps"
+image: "d02_c24.png"
+mode: raw
+resolution: 0.25
+origin: [-0.4627450238943822, -4.158898792150367, 0.03370748914876588]
+negate: 0
+occupied_thresh: 0.65
+free_thresh: 0.196
+hyposcope_raw_costs: 1  # pixel values are hyposcope costs 0..255, not occupancy 0..100

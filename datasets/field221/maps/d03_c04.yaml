@@ -1,0 +1,9 @@
+# written by hyposcope; see docs/formats.md, "ROS maps"
+image: "d03_c04.png"
+mode: raw
+resolution: 0.25
+origin: [1.6842535408518033, 0.6301345319102247, 0.01648130612783758]
+negate: 0
+occupied_thresh: 0.65
+free_thresh: 0.196
+hyposcope_raw_costs: 1  # pixel values are hyposcope costs 0..255, not occupancy 0..100

@@ -1,0 +1,9 @@
+# written by hyposcope; see docs/formats.md, "ROS maps"
+image: "d03_c06.png"
+mode: raw
+resolution: 0.25
+origin: [0.6369681307177569, 0.4820209776821187, 0.0032694722892838875]
+negate: 0
+occupied_thresh: 0.65
+free_thresh: 0.196
+hyposcope_raw_costs: 1  # pixel values are hyposcope costs 0..255, not occupancy 0..100

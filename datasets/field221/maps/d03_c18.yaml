@@ -1,0 +1,9 @@
+# written by hyposcope; see docs/formats.md, "ROS maps"
+image: "d03_c18.png"
+mode: raw
+resolution: 0.25
+origin: [4.68962932784894, -2.6239980233232325, 0.04516874157606173]
+negate: 0
+occupied_thresh: 0.65
+free_thresh: 0.196
+hyposcope_raw_costs: 1  # pixel values are hyposcope costs 0..255, not occupancy 0..100

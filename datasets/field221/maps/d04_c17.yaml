@@ -1,0 +1,9 @@
+# written by hyposcope; see docs/formats.md, "ROS maps"
+image: "d04_c17.png"
+mode: raw
+resolution: 0.25
+origin: [3.9543243471215117, -1.1444939075329073, 0.0360962212239768]
+negate: 0
+occupied_thresh: 0.65
+free_thresh: 0.196
+hyposcope_raw_costs: 1  # pixel values are hyposcope costs 0..255, not occupancy 0..100

@@ -1,0 +1,9 @@
+# written by hyposcope; see docs/formats.md, "ROS maps"
+image: "d04_c29.png"
+mode: raw
+resolution: 0.25
+origin: [6.189642584944163, -4.789190493309286, 0.06334165340517324]
+negate: 0
+occupied_thresh: 0.65
+free_thresh: 0.196
+hyposcope_raw_costs: 1  # pixel values are hyposcope costs 0..255, not occupancy 0..100

@@ -1,0 +1,9 @@
+# written by hyposcope; see docs/formats.md, "ROS maps"
+image: "d04_c30.png"
+mode: raw
+resolution: 0.25
+origin: [7.418907082369448, -6.273757600124106, 0.08065303367740143]
+negate: 0
+occupied_thresh: 0.65
+free_thresh: 0.196
+hyposcope_raw_costs: 1  # pixel values are hyposcope costs 0..255, not occupancy 0..100

@@ -1,0 +1,9 @@
+# written by hyposcope; see docs/formats.md, "ROS maps"
+image: "d05_c04.png"
+mode: raw
+resolution: 0.25
+origin: [0.211827116896646, -0.5107978016049821, 0.002220134370762774]
+negate: 0
+occupied_thresh: 0.65
+free_thresh: 0.196
+hyposcope_raw_costs: 1  # pixel values are hyposcope costs 0..255, not occupancy 0..100

@@ -1,0 +1,9 @@
+# written by hyposcope; see docs/formats.md, "ROS maps"
+image: "d05_c13.png"
+mode: raw
+resolution: 0.25
+origin: [0.8722926429905167, -1.6336905206106733, -0.007230009394526831]
+negate: 0
+occupied_thresh: 0.65
+free_thresh: 0.196
+hyposcope_raw_costs: 1  # pixel values are hyposcope costs 0..255, not occupancy 0..100

@@ -1,0 +1,9 @@
+# written by hyposcope; see docs/formats.md, "ROS maps"
+image: "d05_c15.png"
+mode: raw
+resolution: 0.25
+origin: [1.0641479924029964, -1.4210351757585413, -0.014419837002225702]
+negate: 0
+occupied_thresh: 0.65
+free_thresh: 0.196
+hyposcope_raw_costs: 1  # pixel values are hyposcope costs 0..255, not occupancy 0..100

@@ -1,0 +1,9 @@
+# written by hyposcope; see docs/formats.md, "ROS maps"
+image: "d05_c19.png"
+mode: raw
+resolution: 0.25
+origin: [3.209798148559775, -2.044488619591873, 0.008585971987570284]
+negate: 0
+occupied_thresh: 0.65
+free_thresh: 0.196
+hyposcope_raw_costs: 1  # pixel values are hyposcope costs 0..255, not occupancy 0..100

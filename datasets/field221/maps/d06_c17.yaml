@@ -1,0 +1,9 @@
+# written by hyposcope; see docs/formats.md, "ROS maps"
+image: "d06_c17.png"
+mode: raw
+resolution: 0.25
+origin: [-6.321268459468236, 4.804787526015665, -0.08984682762939052]
+negate: 0
+occupied_thresh: 0.65
+free_thresh: 0.196
+hyposcope_raw_costs: 1  # pixel values are hyposcope costs 0..255, not occupancy 0..100

@@ -1,0 +1,9 @@
+# written by hyposcope; see docs/formats.md, "ROS maps"
+image: "d06_c31.png"
+mode: raw
+resolution: 0.25
+origin: [-5.874958640158343, 5.135718645595575, -0.07064838729193697]
+negate: 0
+occupied_thresh: 0.65
+free_thresh: 0.196
+hyposcope_raw_costs: 1  # pixel values are hyposcope costs 0..255, not occupancy 0..100

@@ -1,0 +1,9 @@
+# written by hyposcope; see docs/formats.md, "ROS maps"
+image: "d07_c03.png"
+mode: raw
+resolution: 0.25
+origin: [0.46615925297955846, -0.04340910267229356, -0.005196645311538112]
+negate: 0
+occupied_thresh: 0.65
+free_thresh: 0.196
+hyposcope_raw_costs: 1  # pixel values are hyposcope costs 0..255, not occupancy 0..100

@@ -1,0 +1,9 @@
+# written by hyposcope; see docs/formats.md, "ROS maps"
+image: "d07_c11.png"
+mode: raw
+resolution: 0.25
+origin: [-1.7437964531939887, 0.8864298275198292, -0.04981341187597768]
+negate: 0
+occupied_thresh: 0.65
+free_thresh: 0.196
+hyposcope_raw_costs: 1  # pixel values are hyposcope costs 0..255, not occupancy 0..100
