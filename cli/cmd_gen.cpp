@@ -70,7 +70,9 @@ void printParams(std::ostream& os) {
 }  // namespace
 
 int runGen(const Argv& argv) {
-  Args args(argv, {"out", "seed", "set", "from-map", "scen", "resolution", "clearance", "limit", "name"}, {});
+  Args args(argv,
+            {"out", "seed", "set", "from-map", "scen", "resolution", "clearance", "limit", "name"},
+            {});
   if (args.help()) {
     std::cout << kHelp;
     printParams(std::cout);
@@ -81,7 +83,8 @@ int runGen(const Argv& argv) {
   GeneratorParams params;
   std::string name;
   if (fromMap) {
-    if (!args.positional().empty()) return usageError("gen", "give either a dataset NAME or --from-map, not both");
+    if (!args.positional().empty())
+      return usageError("gen", "give either a dataset NAME or --from-map, not both");
     params = importParams();
     name = args.get("name").value_or(std::filesystem::path(*fromMap).stem().string());
     params.name = name;
@@ -89,7 +92,8 @@ int runGen(const Argv& argv) {
     for (const char* flag : {"scen", "resolution", "clearance", "limit", "name"}) {
       if (args.has(flag)) return usageError("gen", std::string("--") + flag + " needs --from-map");
     }
-    if (args.positional().size() != 1) return usageError("gen", "expected a dataset NAME (demo, field221) or --from-map");
+    if (args.positional().size() != 1)
+      return usageError("gen", "expected a dataset NAME (demo, field221) or --from-map");
     name = args.positional()[0];
     if (name == "demo") {
       params = demoParams();
@@ -109,7 +113,8 @@ int runGen(const Argv& argv) {
     params.seed = static_cast<std::uint64_t>(*seed);
   }
   if (auto set = args.get("set")) {
-    if (auto r = applyGeneratorSettings(params, *set); !r.ok()) return usageError("gen", r.error().message);
+    if (auto r = applyGeneratorSettings(params, *set); !r.ok())
+      return usageError("gen", r.error().message);
   }
   const std::string out = args.get("out").value_or("datasets/" + name);
 
@@ -139,10 +144,11 @@ int runGen(const Argv& argv) {
   }
   std::cout << "wrote " << report->index.problems.size() << " problems to " << out;
   if (source.scen) {
-    std::cout << " from " << report->scenarios << " scenario rows (" << report->skipped << " skipped)\n";
+    std::cout << " from " << report->scenarios << " scenario rows (" << report->skipped
+              << " skipped)\n";
   } else {
-    std::cout << " along a " << std::fixed << std::setprecision(1) << report->routeLength << " m route ("
-              << report->skipped << " cycles skipped)\n";
+    std::cout << " along a " << std::fixed << std::setprecision(1) << report->routeLength
+              << " m route (" << report->skipped << " cycles skipped)\n";
   }
   for (const auto& why : report->skipReasons) std::cout << "  skipped: " << why << "\n";
   if (report->skipped > static_cast<int>(report->skipReasons.size())) {

@@ -76,8 +76,9 @@ TEST_F(CliGen, HelpListsEveryParameterWithItsDefaults) {
 TEST_F(CliGen, FromMapWritesADatasetAndReportsSkippedRows) {
   write("open.map", openMap());
   const std::string out = (dir_ / "ds").string();
-  const CliRun r = run("gen --from-map " + (dir_ / "open.map").string() + " --out " + out +
-                    " --seed 4 --set drive.goal_ahead_min=15,drive.goal_ahead_max=20,perception.sensor_range=25");
+  const CliRun r = run(
+      "gen --from-map " + (dir_ / "open.map").string() + " --out " + out +
+      " --seed 4 --set drive.goal_ahead_min=15,drive.goal_ahead_max=20,perception.sensor_range=25");
   ASSERT_EQ(r.code, 0) << r.out;
   EXPECT_NE(r.out.find("problems to " + out + " along a"), std::string::npos) << r.out;
   auto index = hyposcope::readDatasetIndex(out);
@@ -91,9 +92,11 @@ TEST_F(CliGen, FromMapWritesADatasetAndReportsSkippedRows) {
 
   // Scenarios: row 1 is fine, row 2 starts in the tree wall.
   write("open.map.scen",
-        "version 1\n0\topen.map\t60\t20\t5\t10\t55\t10\t50\n1\topen.map\t60\t20\t30\t2\t55\t10\t26\n");
+        "version "
+        "1\n0\topen.map\t60\t20\t5\t10\t55\t10\t50\n1\topen.map\t60\t20\t30\t2\t55\t10\t26\n");
   const CliRun s = run("gen --from-map " + (dir_ / "open.map").string() + " --scen " +
-                    (dir_ / "open.map.scen").string() + " --out " + (dir_ / "sc").string() + " --name fieldtest");
+                       (dir_ / "open.map.scen").string() + " --out " + (dir_ / "sc").string() +
+                       " --name fieldtest");
   ASSERT_EQ(s.code, 0) << s.out;
   EXPECT_NE(s.out.find("wrote 1 problems"), std::string::npos) << s.out;
   EXPECT_NE(s.out.find("from 2 scenario rows (1 skipped)"), std::string::npos) << s.out;
@@ -111,12 +114,13 @@ TEST_F(CliGen, BadUsageAndBadInput) {
   EXPECT_NE(unknownParam.out.find("drive.cycle"), std::string::npos) << unknownParam.out;
   EXPECT_EQ(run("gen demo --seed -1").code, 2);
   EXPECT_EQ(run("gen demo --from-map a.map").code, 2) << "a NAME and --from-map together";
-  const CliRun missing = run("gen --from-map " + (dir_ / "nothing.map").string() + " --out " + (dir_ / "y").string());
+  const CliRun missing =
+      run("gen --from-map " + (dir_ / "nothing.map").string() + " --out " + (dir_ / "y").string());
   EXPECT_EQ(missing.code, 1);
   EXPECT_NE(missing.out.find("nothing.map"), std::string::npos) << missing.out;
   write("open.map", openMap());
-  const CliRun badRes = run("gen --from-map " + (dir_ / "open.map").string() + " --resolution 0 --out " +
-                         (dir_ / "z").string());
+  const CliRun badRes = run("gen --from-map " + (dir_ / "open.map").string() +
+                            " --resolution 0 --out " + (dir_ / "z").string());
   EXPECT_EQ(badRes.code, 1);
   EXPECT_NE(badRes.out.find("--resolution"), std::string::npos) << badRes.out;
 }

@@ -146,7 +146,8 @@ TEST_F(Import, RosMapDriveGivesValidDisagreeingProblemsDeterministically) {
   src.map = yaml;
   auto report = generateFromMap(smallImport(), src, dir_ / "a");
   ASSERT_TRUE(report.ok()) << report.error().message;
-  EXPECT_GT(report->routeLength, 40.0) << "from a seeded cell to the farthest one in a 60 x 40 m yard";
+  EXPECT_GT(report->routeLength, 40.0)
+      << "from a seeded cell to the farthest one in a 60 x 40 m yard";
   ASSERT_GE(report->index.problems.size(), 5u);
   EXPECT_EQ(report->skipped, 0);
   auto truth = readRosMap(yaml);
@@ -216,7 +217,8 @@ TEST_F(Import, PerceptionWithoutNoiseIsTheTruthInsideTheSensor) {
   for (int cy = 0; cy < m.height(); ++cy) {
     for (int cx = 0; cx < m.width(); ++cx) {
       const std::uint8_t c = m.cellCostUnchecked(cx, cy);
-      if (c == kUnknownCost && truth->cellCostUnchecked(cx, cy) != kUnknownCost) continue;  // not sensed
+      if (c == kUnknownCost && truth->cellCostUnchecked(cx, cy) != kUnknownCost)
+        continue;  // not sensed
       ++seen;
       ASSERT_EQ(c, truth->cellCostUnchecked(cx, cy)) << cx << "," << cy;
     }
@@ -275,7 +277,8 @@ TEST_F(Import, ObstaclePiecesFlickerButNeverVanishByErosion) {
 TEST_F(Import, ClearanceMatchesBruteForce) {
   CostMap m = CostMap::create(37, 23, 0.5, {1.0, -2.0, 0.0}).value();
   Rng rng(5);
-  for (auto& c : m.mutableData()) c = rng.chance(0.08) ? kLethalCost : (rng.chance(0.05) ? kUnknownCost : 0);
+  for (auto& c : m.mutableData())
+    c = rng.chance(0.08) ? kLethalCost : (rng.chance(0.05) ? kUnknownCost : 0);
   const auto grid = gen::DrivableGrid::build(m, 0.9);
   for (int y = 0; y < m.height(); ++y) {
     for (int x = 0; x < m.width(); ++x) {
@@ -284,7 +287,8 @@ TEST_F(Import, ClearanceMatchesBruteForce) {
       for (int v = 0; v < m.height(); ++v) {
         for (int u = 0; u < m.width(); ++u) {
           const auto c = m.cellCostUnchecked(u, v);
-          if (c == kLethalCost || c == kUnknownCost) best = std::min(best, std::hypot(u - x, v - y));
+          if (c == kLethalCost || c == kUnknownCost)
+            best = std::min(best, std::hypot(u - x, v - y));
         }
       }
       const double expected = std::max(0.0, best * 0.5 - 0.25);
@@ -313,7 +317,8 @@ TEST_F(Import, MovingAiScenarioRowsBecomeProblemsOrAreCountedAsSkipped) {
   EXPECT_EQ(report->skipped, 2);
   ASSERT_EQ(report->index.problems.size(), 2u);
   ASSERT_EQ(report->skipReasons.size(), 2u);
-  EXPECT_NE(report->skipReasons[0].find("row 2: start"), std::string::npos) << report->skipReasons[0];
+  EXPECT_NE(report->skipReasons[0].find("row 2: start"), std::string::npos)
+      << report->skipReasons[0];
   EXPECT_NE(report->skipReasons[1].find("row 3: the goal cannot be reached"), std::string::npos)
       << report->skipReasons[1];
   struct Expect {
@@ -373,8 +378,9 @@ TEST_F(Import, BadInputIsAnErrorNamingTheFile) {
   src.map = dir_ / "narrow.map";
   expectError(src, "clearance");
   // Room, but no route long enough for a goal 12 m ahead.
-  spit(dir_ / "small.map", "type octile\nheight 8\nwidth 8\nmap\n........\n........\n........\n........\n"
-                           "........\n........\n........\n........\n");
+  spit(dir_ / "small.map",
+       "type octile\nheight 8\nwidth 8\nmap\n........\n........\n........\n........\n"
+       "........\n........\n........\n........\n");
   src.map = dir_ / "small.map";
   expectError(src, "too short");
 

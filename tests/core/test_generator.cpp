@@ -27,7 +27,8 @@ std::string slurp(const fs::path& p) {
 }
 
 fs::path tempDir(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() / ("hyposcope_gen_" + name + "_" + std::to_string(::getpid()));
+  const fs::path d =
+      fs::temp_directory_path() / ("hyposcope_gen_" + name + "_" + std::to_string(::getpid()));
   fs::remove_all(d);
   return d;
 }
@@ -56,7 +57,8 @@ TEST(Generator, ShippedDemoDatasetIsWhatTheGeneratorWrites) {
     const auto rel = fs::relative(e.path(), out).string();
     generated.insert(rel);
     ASSERT_TRUE(fs::exists(shipped / rel)) << rel << " is generated but not shipped";
-    EXPECT_EQ(slurp(e.path()), slurp(shipped / rel)) << rel << " differs from the generator's output";
+    EXPECT_EQ(slurp(e.path()), slurp(shipped / rel))
+        << rel << " differs from the generator's output";
   }
   for (const auto& e : fs::recursive_directory_iterator(shipped)) {
     if (e.is_regular_file()) {
@@ -81,7 +83,8 @@ TEST(Generator, MapsOfSuccessiveCyclesDisagree) {
     disagree += la != lb;
   }
   EXPECT_GT(lethalA, 100u);
-  EXPECT_GT(disagree, lethalA / 20) << "flicker, phantoms and outline noise must make the maps differ";
+  EXPECT_GT(disagree, lethalA / 20)
+      << "flicker, phantoms and outline noise must make the maps differ";
   // Same cycle, same seed: the same map.
   EXPECT_EQ(perceive(field, params.perception, robot, {}, 7, 0), a);
   // Beyond the sensor range everything is unknown.
@@ -122,7 +125,8 @@ TEST(Generator, SameSeedSameBytesOtherSeedOtherMaps) {
   ASSERT_TRUE(generateDataset(other, c).ok());
   const auto files = filesUnder(a);
   ASSERT_EQ(files, filesUnder(b));
-  EXPECT_EQ(files.size(), 2u + 4u + 2u * 4u * 2u) << "index, generator.json, 2x2 problems, 2x4 maps (yaml + png)";
+  EXPECT_EQ(files.size(), 2u + 4u + 2u * 4u * 2u)
+      << "index, generator.json, 2x2 problems, 2x4 maps (yaml + png)";
   for (const auto& f : files) EXPECT_EQ(slurp(a / f), slurp(b / f)) << f;
   ASSERT_EQ(files, filesUnder(c));
   int differ = 0;
@@ -157,7 +161,8 @@ TEST(Generator, ParameterTableRoundTripsAndChecksRanges) {
   EXPECT_FALSE(setGeneratorParam(g, "perception.sensor_rang", 10).ok());
   const auto low = setGeneratorParam(g, "perception.rock_detection", 1.5);
   ASSERT_FALSE(low.ok());
-  EXPECT_NE(low.error().message.find("perception.rock_detection"), std::string::npos) << low.error().message;
+  EXPECT_NE(low.error().message.find("perception.rock_detection"), std::string::npos)
+      << low.error().message;
   EXPECT_FALSE(setGeneratorParam(g, "drive.cycles", 2.5).ok()) << "integers only";
   EXPECT_FALSE(setGeneratorParam(g, "field.width", std::nan("")).ok());
 
@@ -168,14 +173,16 @@ TEST(Generator, ParameterTableRoundTripsAndChecksRanges) {
   EXPECT_FALSE(applyGeneratorSettings(g, "perception.sensor_range=abc").ok());
   EXPECT_FALSE(applyGeneratorSettings(g, "perception.sensor_range=3x").ok());
   EXPECT_FALSE(applyGeneratorSettings(g, "=3").ok());
-  EXPECT_FALSE(applyGeneratorSettings(g, "drive.cycles=5,").ok()) << "a trailing comma is an empty item";
+  EXPECT_FALSE(applyGeneratorSettings(g, "drive.cycles=5,").ok())
+      << "a trailing comma is an empty item";
 }
 
 TEST(Generator, DocsDescribeEveryParameter) {
   const std::string doc = slurp(fs::path(HYPOSCOPE_SOURCE_DIR) / "docs" / "datasets.md");
   ASSERT_FALSE(doc.empty());
   for (const auto& s : generatorParamSpecs()) {
-    EXPECT_NE(doc.find("| `" + s.name + "` |"), std::string::npos) << s.name << " has no row in docs/datasets.md";
+    EXPECT_NE(doc.find("| `" + s.name + "` |"), std::string::npos)
+        << s.name << " has no row in docs/datasets.md";
   }
 }
 
@@ -221,14 +228,16 @@ TEST(Generator, FootprintClearingAndSensorMask) {
         EXPECT_EQ(cost, kUnknownCost) << cx << "," << cy;
       }
       // Behind the robot, beyond the 210 degree field of view and outside the 2 m near zone.
-      if (d > 3.0 && d < 30.0 && c[0] < robot.x - 0.5 && std::abs(c[1] - robot.y) < 0.2 * (robot.x - c[0])) {
+      if (d > 3.0 && d < 30.0 && c[0] < robot.x - 0.5 &&
+          std::abs(c[1] - robot.y) < 0.2 * (robot.x - c[0])) {
         EXPECT_EQ(cost, kUnknownCost) << cx << "," << cy;
       }
     }
   }
   params.perception.footprintClear = 0.0;
   const CostMap raw = perceive(field, params.perception, robot, {}, 5, 0);
-  EXPECT_EQ(raw.costAt(robot.x + 0.5, robot.y), kLethalCost) << "without clearing, the rock is there";
+  EXPECT_EQ(raw.costAt(robot.x + 0.5, robot.y), kLethalCost)
+      << "without clearing, the rock is there";
 }
 
 TEST(Generator, CropKeepsEveryCellInPlace) {
@@ -267,7 +276,8 @@ TEST(Generator, ShippedField221ProblemsAreWhatTheGeneratorWrites) {
   ASSERT_TRUE(index.ok()) << index.error().message;
   ASSERT_EQ(index->problems.size(), 3u);
   const auto files = filesUnder(out);
-  EXPECT_EQ(files.size(), 3u + 2u * 9u) << "3 problems on 9 maps (d00: c00-c02, d04: c15-c17, d07: c03-c05)";
+  EXPECT_EQ(files.size(), 3u + 2u * 9u)
+      << "3 problems on 9 maps (d00: c00-c02, d04: c15-c17, d07: c03-c05)";
   for (const auto& f : files) {
     ASSERT_TRUE(fs::exists(shipped / f)) << f << " is generated but not shipped";
     EXPECT_EQ(slurp(out / f), slurp(shipped / f)) << f << " differs from the generator's output";
@@ -302,7 +312,8 @@ TEST(Generator, ShippedField221ProblemsAreWhatTheGeneratorWrites) {
   for (const auto& p : shippedIndex->problems) {
     const auto j = nlohmann::json::parse(slurp(p));
     ASSERT_EQ(j["maps"].size(), 3u) << p;
-    for (const auto& m : j["maps"]) EXPECT_TRUE(fs::exists(shipped / m.get<std::string>())) << p << ": " << m;
+    for (const auto& m : j["maps"])
+      EXPECT_TRUE(fs::exists(shipped / m.get<std::string>())) << p << ": " << m;
   }
 }
 

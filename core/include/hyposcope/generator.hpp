@@ -25,22 +25,22 @@ enum class ObjectKind : std::uint8_t { Rock, Tree, Vegetation };
 
 struct FieldObject {
   ObjectKind kind = ObjectKind::Rock;
-  double x = 0.0, y = 0.0;  // m, world
-  double radius = 0.5;      // m
+  double x = 0.0, y = 0.0;          // m, world
+  double radius = 0.5;              // m
   std::uint8_t cost = kLethalCost;  // vegetation: its traversal cost (1..253)
 };
 
 struct FieldParams {
-  double width = 120.0;       // m
-  double height = 120.0;      // m
-  double resolution = 0.25;   // m/cell
-  int rockCount = 140;        // scattered rocks, radius 0.4 .. 1.4 m
-  int treeClusters = 18;      // clusters of 4..12 trees, radius 0.3 .. 0.8 m
-  int vegetationPatches = 30; // costly vegetation, radius 2 .. 6 m, cost 80 .. 200
-  int walls = 3;              // lines of obstacle clusters across the field with 1-2 gaps (choke points)
-  double gapWidth = 4.0;      // m, width of a choke point
+  double width = 120.0;        // m
+  double height = 120.0;       // m
+  double resolution = 0.25;    // m/cell
+  int rockCount = 140;         // scattered rocks, radius 0.4 .. 1.4 m
+  int treeClusters = 18;       // clusters of 4..12 trees, radius 0.3 .. 0.8 m
+  int vegetationPatches = 30;  // costly vegetation, radius 2 .. 6 m, cost 80 .. 200
+  int walls = 3;  // lines of obstacle clusters across the field with 1-2 gaps (choke points)
+  double gapWidth = 4.0;           // m, width of a choke point
   double terrainAmplitude = 50.0;  // max smooth terrain cost
-  double clearRadius = 3.0;   // m kept free around the drive route's waypoints
+  double clearRadius = 3.0;        // m kept free around the drive route's waypoints
   // 0: the route wanders across the field and clearRadius cuts its own lane through any wall it
   // crosses. 1: the route steers through a gap of each wall, as a robot drives through the
   // field's choke points.
@@ -50,23 +50,23 @@ struct FieldParams {
 struct Field {
   FieldParams params;
   std::vector<FieldObject> objects;
-  CostMap truth;  // the rendered ground truth (no perception error)
+  CostMap truth;                             // the rendered ground truth (no perception error)
   std::vector<std::array<double, 2>> route;  // the drive's waypoints, start to end
 };
 
 struct PerceptionParams {
-  double sensorRange = 45.0;        // m; beyond it the map is unknown (255)
-  double fieldOfView = 3.6652;      // rad (210 deg) centred on the heading
-  double rockDetection = 0.8;       // probability a rock is marked in one cycle
+  double sensorRange = 45.0;    // m; beyond it the map is unknown (255)
+  double fieldOfView = 3.6652;  // rad (210 deg) centred on the heading
+  double rockDetection = 0.8;   // probability a rock is marked in one cycle
   double treeDetection = 0.9;
-  double vegetationLethal = 0.15;   // probability vegetation is classified lethal in one cycle
-  double phantomRate = 0.35;        // probability a vegetation patch holds a phantom lethal blob
-  double radiusSigma = 0.15;        // m, per-cycle erosion/dilation of each obstacle
-  double shiftSigma = 0.25;         // m, per-cycle state-estimation shift of older maps
-  double rotationSigma = 0.010;     // rad, per-cycle state-estimation rotation of older maps
+  double vegetationLethal = 0.15;  // probability vegetation is classified lethal in one cycle
+  double phantomRate = 0.35;       // probability a vegetation patch holds a phantom lethal blob
+  double radiusSigma = 0.15;       // m, per-cycle erosion/dilation of each obstacle
+  double shiftSigma = 0.25;        // m, per-cycle state-estimation shift of older maps
+  double rotationSigma = 0.010;    // rad, per-cycle state-estimation rotation of older maps
   // Cells within this distance of the robot are cleared of obstacles (the robot stands on them,
   // as costmap_2d's footprint clearing does). 0 = off.
-  double footprintClear = 0.0;      // m
+  double footprintClear = 0.0;  // m
   // Grid ground truth (imported maps) only: obstacle cells are split into pieces at most
   // pieceSize across, each detected with obstacleDetection per cycle; phantom blobs also appear
   // on free ground at freePhantomDensity per 1000 m^2 of sensed area and cycle.
@@ -79,14 +79,14 @@ struct PerceptionParams {
 };
 
 struct DriveParams {
-  int cycles = 8;               // planning cycles along the drive (at most)
-  double cycleSpacing = 6.0;    // m driven between cycles
-  double firstCycleAt = 2.0;    // m along the route of the first cycle
-  double goalAheadMin = 30.0;   // m along the route ahead of the robot
-  double goalAheadMax = 80.0;   // m
-  double goalTolerance = 2.0;   // m, goal region radius
-  double startSpeed = 1.0;      // m/s, the robot's speed at the start state
-  int hypotheses = 3;           // newest maps per problem
+  int cycles = 8;              // planning cycles along the drive (at most)
+  double cycleSpacing = 6.0;   // m driven between cycles
+  double firstCycleAt = 2.0;   // m along the route of the first cycle
+  double goalAheadMin = 30.0;  // m along the route ahead of the robot
+  double goalAheadMax = 80.0;  // m
+  double goalTolerance = 2.0;  // m, goal region radius
+  double startSpeed = 1.0;     // m/s, the robot's speed at the start state
+  int hypotheses = 3;          // newest maps per problem
 };
 
 struct GeneratorParams {
@@ -114,16 +114,19 @@ struct GeneratorParamSpec {
 };
 [[nodiscard]] const std::vector<GeneratorParamSpec>& generatorParamSpecs();
 // Sets one parameter by name after checking its range; the error names the parameter.
-[[nodiscard]] Result<void> setGeneratorParam(GeneratorParams& params, std::string_view name, double value);
+[[nodiscard]] Result<void> setGeneratorParam(GeneratorParams& params, std::string_view name,
+                                             double value);
 // Parses "NAME=VALUE[,NAME=VALUE...]" and applies every assignment.
-[[nodiscard]] Result<void> applyGeneratorSettings(GeneratorParams& params, std::string_view settings);
+[[nodiscard]] Result<void> applyGeneratorSettings(GeneratorParams& params,
+                                                  std::string_view settings);
 
 // ---- The field model
 [[nodiscard]] Field generateField(const FieldParams& params, std::uint64_t seed);
 // The map the robot builds at one cycle, seen from `robot` (x, y, heading). `driftPose` is the
 // state-estimation error of that cycle, applied to the map's origin (shift and rotation).
-[[nodiscard]] CostMap perceive(const Field& field, const PerceptionParams& params, const Pose2& robot,
-                               const Pose2& drift, std::uint64_t seed, int cycle);
+[[nodiscard]] CostMap perceive(const Field& field, const PerceptionParams& params,
+                               const Pose2& robot, const Pose2& drift, std::uint64_t seed,
+                               int cycle);
 
 // ---- The grid model: any cost map as ground truth (imported ROS and Moving AI maps).
 // Precomputes the obstacle pieces and costly patches of a truth map once per drive.
@@ -132,8 +135,8 @@ class GridTruth {
   struct Piece {
     std::vector<std::uint32_t> cells;     // indices into the truth grid
     std::vector<std::uint32_t> boundary;  // cells of the piece next to a cell outside the class
-    std::vector<float> depth;  // per cell of `cells`: m from its centre to the outline
-    float maxDepth = 0.0f;     // the piece's core, which erosion never removes
+    std::vector<float> depth;             // per cell of `cells`: m from its centre to the outline
+    float maxDepth = 0.0f;                // the piece's core, which erosion never removes
   };
   [[nodiscard]] static GridTruth build(CostMap truth, double pieceSize);
   [[nodiscard]] const CostMap& truth() const { return truth_; }
@@ -145,8 +148,9 @@ class GridTruth {
   std::vector<Piece> obstacles_;  // lethal cells
   std::vector<Piece> patches_;    // costly cells (1..253)
 };
-[[nodiscard]] CostMap perceiveGrid(const GridTruth& truth, const PerceptionParams& params, const Pose2& robot,
-                                   const Pose2& drift, std::uint64_t seed, int cycle);
+[[nodiscard]] CostMap perceiveGrid(const GridTruth& truth, const PerceptionParams& params,
+                                   const Pose2& robot, const Pose2& drift, std::uint64_t seed,
+                                   int cycle);
 
 // ---- Datasets
 struct GenerateOptions {
@@ -159,9 +163,11 @@ struct GenerateOptions {
 
 // Generates a dataset folder: index.json, generator.json (every parameter and seed), problem
 // files and map files (ROS YAML + PNG).
-[[nodiscard]] Result<DatasetIndex> generateDataset(const GeneratorParams& params, const std::filesystem::path& folder,
+[[nodiscard]] Result<DatasetIndex> generateDataset(const GeneratorParams& params,
+                                                   const std::filesystem::path& folder,
                                                    std::ostream* progress = nullptr);
-[[nodiscard]] Result<DatasetIndex> generateDataset(const GeneratorParams& params, const std::filesystem::path& folder,
+[[nodiscard]] Result<DatasetIndex> generateDataset(const GeneratorParams& params,
+                                                   const std::filesystem::path& folder,
                                                    const GenerateOptions& options);
 
 // The parameters of the bundled datasets (datasets/demo, datasets/field221).
@@ -170,22 +176,24 @@ struct GenerateOptions {
 
 // ---- Importers: a map file as ground truth.
 struct ImportSource {
-  std::filesystem::path map;          // ROS .yaml or Moving AI .map
-  std::optional<std::filesystem::path> scen;  // Moving AI scenarios: one problem per start/goal pair
-  double resolution = 1.0;            // m/cell of a Moving AI map
-  double clearance = 0.3;             // m of free space required beyond the vehicle's half width
-  int limit = 0;                      // at most this many scenario problems (0 = all)
+  std::filesystem::path map;  // ROS .yaml or Moving AI .map
+  std::optional<std::filesystem::path>
+      scen;                 // Moving AI scenarios: one problem per start/goal pair
+  double resolution = 1.0;  // m/cell of a Moving AI map
+  double clearance = 0.3;   // m of free space required beyond the vehicle's half width
+  int limit = 0;            // at most this many scenario problems (0 = all)
 };
 struct ImportReport {
   DatasetIndex index;
-  int scenarios = 0;         // rows read from the .scen
-  int skipped = 0;           // rows that gave no problem
+  int scenarios = 0;                     // rows read from the .scen
+  int skipped = 0;                       // rows that gave no problem
   std::vector<std::string> skipReasons;  // "line 12: start not drivable", at most 20 kept
-  double routeLength = 0.0;  // m, the drive's route (without --scen)
+  double routeLength = 0.0;              // m, the drive's route (without --scen)
 };
 // The importer's defaults: the perception model of field221 with phantoms on free ground.
 [[nodiscard]] GeneratorParams importParams();
-[[nodiscard]] Result<ImportReport> generateFromMap(const GeneratorParams& params, const ImportSource& source,
+[[nodiscard]] Result<ImportReport> generateFromMap(const GeneratorParams& params,
+                                                   const ImportSource& source,
                                                    const std::filesystem::path& folder,
                                                    std::ostream* progress = nullptr);
 

@@ -46,18 +46,21 @@ GeneratorParams field221Params() {
   return g;
 }
 
-Result<DatasetIndex> generateDataset(const GeneratorParams& params, const std::filesystem::path& folder,
-                                     std::ostream* progress) {
+Result<DatasetIndex> generateDataset(const GeneratorParams& params,
+                                     const std::filesystem::path& folder, std::ostream* progress) {
   GenerateOptions options;
   options.progress = progress;
   return generateDataset(params, folder, options);
 }
 
-Result<DatasetIndex> generateDataset(const GeneratorParams& params, const std::filesystem::path& folder,
+Result<DatasetIndex> generateDataset(const GeneratorParams& params,
+                                     const std::filesystem::path& folder,
                                      const GenerateOptions& options) {
   std::error_code ec;
   std::filesystem::create_directories(folder / "maps", ec);
-  if (ec) return makeError(ErrorKind::Io, folder.string() + ": cannot create the folder: " + ec.message());
+  if (ec)
+    return makeError(ErrorKind::Io,
+                     folder.string() + ": cannot create the folder: " + ec.message());
   if (params.drive.hypotheses < 1 || params.drive.hypotheses > params.drive.cycles) {
     return makeError(ErrorKind::Invalid, "drive.hypotheses must be between 1 and drive.cycles");
   }
@@ -71,8 +74,10 @@ Result<DatasetIndex> generateDataset(const GeneratorParams& params, const std::f
   gen::DriveTally tally;
   nlohmann::json drivesRecord = nlohmann::json::array();
   for (int d = 0; d < params.drives; ++d) {
-    if (options.only.empty() && params.maxProblems > 0 && tally.problems >= params.maxProblems) break;
-    const std::uint64_t seed = Rng::derive(params.seed, 0xD21FE, static_cast<std::uint64_t>(d)).next();
+    if (options.only.empty() && params.maxProblems > 0 && tally.problems >= params.maxProblems)
+      break;
+    const std::uint64_t seed =
+        Rng::derive(params.seed, 0xD21FE, static_cast<std::uint64_t>(d)).next();
     const Field field = generateField(params.field, seed);
     const std::vector<gen::DriveCycle> cycles = gen::planDrive(field.route, params, seed);
     const std::size_t before = tally.written.size();
@@ -80,8 +85,8 @@ Result<DatasetIndex> generateDataset(const GeneratorParams& params, const std::f
     auto perceiveCycle = [&](int c) {
       return perceive(field, params.perception, cycles[c].robot, cycles[c].drift, seed, c);
     };
-    if (auto w = gen::writeDriveProblems(params, field.route, cycles, d, seed, perceiveCycle, options, folder, maps,
-                                         index, tally);
+    if (auto w = gen::writeDriveProblems(params, field.route, cycles, d, seed, perceiveCycle,
+                                         options, folder, maps, index, tally);
         !w.ok()) {
       return w.error();
     }

@@ -10,7 +10,8 @@ namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
 // One row or column: d[q] = min_p (q - p)^2 + f[p], by the lower envelope of the parabolas.
-void distance1d(const std::vector<double>& f, std::vector<double>& d, std::vector<int>& v, std::vector<double>& z) {
+void distance1d(const std::vector<double>& f, std::vector<double>& d, std::vector<int>& v,
+                std::vector<double>& z) {
   const int n = static_cast<int>(f.size());
   int k = 0;
   v[0] = 0;

@@ -7,8 +7,8 @@
 
 #include "../io/json_io.hpp"
 #include "hyposcope/map_io.hpp"
-#include "hyposcope/rng.hpp"
 #include "hyposcope/planner.hpp"
+#include "hyposcope/rng.hpp"
 #include "hyposcope/search_space.hpp"
 
 namespace hyposcope::gen {
@@ -41,16 +41,19 @@ Pose2 applyDrift(const Pose2& drift, const Pose2& about, const Pose2& p) {
   const double s = std::sin(drift.yaw);
   const double dx = p.x - about.x;
   const double dy = p.y - about.y;
-  return {about.x + c * dx - s * dy + drift.x, about.y + s * dx + c * dy + drift.y, p.yaw + drift.yaw};
+  return {about.x + c * dx - s * dy + drift.x, about.y + s * dx + c * dy + drift.y,
+          p.yaw + drift.yaw};
 }
 
 std::string cycleName(int drive, int cycle) {
   std::ostringstream os;
-  os << "d" << std::setw(2) << std::setfill('0') << drive << "_c" << std::setw(2) << std::setfill('0') << cycle;
+  os << "d" << std::setw(2) << std::setfill('0') << drive << "_c" << std::setw(2)
+     << std::setfill('0') << cycle;
   return os.str();
 }
 
-std::vector<DriveCycle> planDrive(const Route& route, const GeneratorParams& params, std::uint64_t driveSeed) {
+std::vector<DriveCycle> planDrive(const Route& route, const GeneratorParams& params,
+                                  std::uint64_t driveSeed) {
   const double length = routeLength(route);
   Rng driftRng = Rng::derive(driveSeed, 0xD21F7);
   Pose2 drift;
@@ -98,7 +101,9 @@ Validity validInMap(const Problem& problem, const CostMap& map, std::string& why
   std::vector<EdgeEval> edges;
   space->successors(space->startState(), edges);
   if (std::none_of(edges.begin(), edges.end(), [](const EdgeEval& e) { return e.usableIn(0); })) {
-    why = "no edge out of the start is usable in the primary map (an obstacle within stopping distance)";
+    why =
+        "no edge out of the start is usable in the primary map (an obstacle within stopping "
+        "distance)";
     return Validity::BadStart;
   }
   // And the goal region must be connected to the start through the primary map's free space
@@ -115,7 +120,8 @@ Validity validInMap(const Problem& problem, const CostMap& map, std::string& why
   stop.maxExpansions = kSolvableBudget;
   const SolveResult r = makePlanner(Mode::SH)->solve(p, stop, nullptr);
   if (r.status == SolveStatus::NoPath) {
-    why = "the lattice search in the primary map is exhausted after " + std::to_string(r.stats.expansions) +
+    why = "the lattice search in the primary map is exhausted after " +
+          std::to_string(r.stats.expansions) +
           " expansions: the vehicle cannot get from the start to the goal";
     return Validity::BadStart;
   }
@@ -123,8 +129,9 @@ Validity validInMap(const Problem& problem, const CostMap& map, std::string& why
 }
 
 std::optional<Problem> makeDriveProblem(const GeneratorParams& params, const Route& route,
-                                        const std::vector<DriveCycle>& cycles, int k, double goalAhead,
-                                        const CostMap& primary, const std::vector<std::string>& mapPaths,
+                                        const std::vector<DriveCycle>& cycles, int k,
+                                        double goalAhead, const CostMap& primary,
+                                        const std::vector<std::string>& mapPaths,
                                         std::string& why) {
   const DriveCycle& now = cycles[static_cast<std::size_t>(k)];
   const double length = routeLength(route);
@@ -142,7 +149,7 @@ std::optional<Problem> makeDriveProblem(const GeneratorParams& params, const Rou
   bool first = true;
   for (int step = 0; step <= 2 * static_cast<int>(std::ceil(hi - lo)) + 2; ++step) {
     // 0, +1, -1, +2, -2, ... metres from the drawn goal, inside [lo, hi].
-    const double offset = (step % 2 == 1 ? 1.0 : -1.0) * ((step + 1) / 2);
+    const double offset = (step % 2 == 1 ? 1.0 : -1.0) * static_cast<double>((step + 1) / 2);
     const double s = s0 + offset;
     if (step > 0 && (s < lo - 1e-9 || s > hi + 1e-9)) continue;
     const Pose2 goal = applyDrift(now.drift, now.robot, alongRoute(route, s));
@@ -159,10 +166,11 @@ std::optional<Problem> makeDriveProblem(const GeneratorParams& params, const Rou
 }
 
 Result<void> writeDriveProblems(const GeneratorParams& params, const Route& route,
-                                const std::vector<DriveCycle>& cycles, int drive, std::uint64_t driveSeed,
-                                const std::function<CostMap(int)>& perceiveCycle, const GenerateOptions& options,
-                                const std::filesystem::path& folder, MapWriter& maps, DatasetIndex& index,
-                                DriveTally& tally) {
+                                const std::vector<DriveCycle>& cycles, int drive,
+                                std::uint64_t driveSeed,
+                                const std::function<CostMap(int)>& perceiveCycle,
+                                const GenerateOptions& options, const std::filesystem::path& folder,
+                                MapWriter& maps, DatasetIndex& index, DriveTally& tally) {
   const int hyps = params.drive.hypotheses;
   std::vector<CostMap> perceived(cycles.size());
   auto mapOf = [&](int c) -> const CostMap& {
@@ -172,16 +180,18 @@ Result<void> writeDriveProblems(const GeneratorParams& params, const Route& rout
   };
   Rng goalRng = Rng::derive(driveSeed, 0x60A1);
   for (int k = hyps - 1; k < static_cast<int>(cycles.size()); ++k) {
-    if (options.only.empty() && params.maxProblems > 0 && tally.problems >= params.maxProblems) break;
+    if (options.only.empty() && params.maxProblems > 0 && tally.problems >= params.maxProblems)
+      break;
     const double ahead = goalRng.uniform(params.drive.goalAheadMin, params.drive.goalAheadMax);
     const std::string id = cycleName(drive, k);
     if (!options.only.empty() && !options.only.count(id)) continue;
     std::vector<std::string> paths;
+    paths.reserve(static_cast<std::size_t>(hyps));
     for (int h = 0; h < hyps; ++h) paths.push_back("maps/" + cycleName(drive, k - h) + ".yaml");
     std::string why;
     const CostMap& primary = mapOf(k);
-    auto p = makeDriveProblem(params, route, cycles, k, ahead, maps.crop() ? cropToKnown(primary) : primary, paths,
-                              why);
+    auto p = makeDriveProblem(params, route, cycles, k, ahead,
+                              maps.crop() ? cropToKnown(primary) : primary, paths, why);
     if (!p) {
       tally.skipped.push_back(id + ": " + why);
       if (options.progress) *options.progress << "gen: skipped " << id << ": " << why << "\n";
@@ -220,7 +230,8 @@ CostMap cropToKnown(const CostMap& map) {
   const Pose2 origin{o.x + c * x0 * r - s * y0 * r, o.y + s * x0 * r + c * y0 * r, o.yaw};
   CostMap out = CostMap::create(x1 - x0 + 1, y1 - y0 + 1, r, origin).value();
   for (int cy = y0; cy <= y1; ++cy) {
-    for (int cx = x0; cx <= x1; ++cx) out.setCellCost(cx - x0, cy - y0, map.cellCostUnchecked(cx, cy));
+    for (int cx = x0; cx <= x1; ++cx)
+      out.setCellCost(cx - x0, cy - y0, map.cellCostUnchecked(cx, cy));
   }
   return out;
 }
@@ -228,7 +239,8 @@ CostMap cropToKnown(const CostMap& map) {
 Result<void> MapWriter::write(const std::string& name, const CostMap& map) {
   if (written(name)) return {};
   const CostMap& out = crop_ ? cropToKnown(map) : map;
-  if (auto w = writeRosMap(out, folder_ / "maps" / (name + ".yaml"), name + ".png"); !w.ok()) return w.error();
+  if (auto w = writeRosMap(out, folder_ / "maps" / (name + ".yaml"), name + ".png"); !w.ok())
+    return w.error();
   written_[name] = true;
   return {};
 }

@@ -28,8 +28,8 @@ using Route = std::vector<std::array<double, 2>>;
 [[nodiscard]] std::string cycleName(int drive, int cycle);
 
 struct DriveCycle {
-  Pose2 robot;  // true pose
-  Pose2 drift;  // state-estimation error of this cycle's map
+  Pose2 robot;     // true pose
+  Pose2 drift;     // state-estimation error of this cycle's map
   double s = 0.0;  // m along the route
 };
 // Cycles at s = firstCycleAt + c * cycleSpacing while a goal goalAheadMin ahead still fits on the
@@ -43,10 +43,12 @@ struct DriveCycle {
 // moved along the route in 1 m steps (alternately further and nearer, staying in the goal window)
 // to the first one that does. Returns nullopt with `why` set when the start collides in the primary
 // map or no goal works.
-[[nodiscard]] std::optional<Problem> makeDriveProblem(const GeneratorParams& params, const Route& route,
+[[nodiscard]] std::optional<Problem> makeDriveProblem(const GeneratorParams& params,
+                                                      const Route& route,
                                                       const std::vector<DriveCycle>& cycles, int k,
                                                       double goalAhead, const CostMap& primary,
-                                                      const std::vector<std::string>& mapPaths, std::string& why);
+                                                      const std::vector<std::string>& mapPaths,
+                                                      std::string& why);
 
 // Whether the problem is valid in `map` as its primary map: the start footprint is free, some
 // edge out of the start is usable, some lattice state of the goal region is free, the goal region
@@ -75,8 +77,8 @@ class MapWriter {
 
 // What the drives wrote, and the running problem count of the dataset (for maxProblems).
 struct DriveTally {
-  int problems = 0;  // problems written so far in the dataset
-  std::vector<std::string> written;  // problem file names of this drive
+  int problems = 0;                                  // problems written so far in the dataset
+  std::vector<std::string> written;                  // problem file names of this drive
   nlohmann::json skipped = nlohmann::json::array();  // "d00_c05: why"
 };
 
@@ -88,8 +90,9 @@ struct DriveTally {
                                               const std::vector<DriveCycle>& cycles, int drive,
                                               std::uint64_t driveSeed,
                                               const std::function<CostMap(int)>& perceiveCycle,
-                                              const GenerateOptions& options, const std::filesystem::path& folder,
-                                              MapWriter& maps, DatasetIndex& index, DriveTally& tally);
+                                              const GenerateOptions& options,
+                                              const std::filesystem::path& folder, MapWriter& maps,
+                                              DatasetIndex& index, DriveTally& tally);
 
 // The smallest sub-grid holding every known (not 255) cell, with the origin moved so each cell
 // keeps its world position. An all-unknown map stays as it is.
@@ -98,7 +101,8 @@ struct DriveTally {
 // Every parameter as a flat JSON object keyed by the declared names.
 [[nodiscard]] nlohmann::json paramsToJson(const GeneratorParams& params);
 // generator.json: format, version, name, seed, every parameter, plus `extra` (source, drives).
-[[nodiscard]] Result<void> writeGeneratorRecord(const GeneratorParams& params, const nlohmann::json& extra,
+[[nodiscard]] Result<void> writeGeneratorRecord(const GeneratorParams& params,
+                                                const nlohmann::json& extra,
                                                 const std::filesystem::path& folder);
 
 }  // namespace hyposcope::gen

@@ -44,14 +44,17 @@ Wall drawWall(const FieldParams& p, Rng& rng) {
   w.x0 = rng.uniform(p.width * 0.25, p.width * 0.8);
   w.slope = rng.normal(0.0, 0.3);
   const int gaps = 1 + static_cast<int>(rng.below(2));
-  for (int g = 0; g < gaps; ++g) w.gapCentres.push_back(rng.uniform(p.height * 0.15, p.height * 0.85));
+  for (int g = 0; g < gaps; ++g)
+    w.gapCentres.push_back(rng.uniform(p.height * 0.15, p.height * 0.85));
   return w;
 }
 
-void addWallObjects(const FieldParams& p, const Wall& wall, Rng& rng, std::vector<FieldObject>& out) {
+void addWallObjects(const FieldParams& p, const Wall& wall, Rng& rng,
+                    std::vector<FieldObject>& out) {
   for (double y = 0.0; y <= p.height; y += 0.9) {
-    const bool inGap = std::any_of(wall.gapCentres.begin(), wall.gapCentres.end(),
-                                   [&](double c) { return std::abs(y - c) < p.gapWidth / 2 + 0.8; });
+    const bool inGap = std::any_of(wall.gapCentres.begin(), wall.gapCentres.end(), [&](double c) {
+      return std::abs(y - c) < p.gapWidth / 2 + 0.8;
+    });
     if (inGap) continue;
     FieldObject o;
     o.kind = rng.chance(0.6) ? ObjectKind::Tree : ObjectKind::Rock;
@@ -75,8 +78,8 @@ void addWallObjects(const FieldParams& p, const Wall& wall, Rng& rng, std::vecto
 
 // The same wander, steered through a gap of each wall it meets: from 40 m before a wall the
 // heading turns toward the gap nearest the route (a quarter of the difference per metre).
-std::vector<std::array<double, 2>> makeRouteThroughGaps(const FieldParams& p, const std::vector<Wall>& walls,
-                                                        Rng& rng) {
+std::vector<std::array<double, 2>> makeRouteThroughGaps(const FieldParams& p,
+                                                        const std::vector<Wall>& walls, Rng& rng) {
   std::vector<std::array<double, 2>> route;
   double x = 6.0;
   double y = p.height * rng.uniform(0.35, 0.65);
@@ -115,7 +118,8 @@ Field generateField(const FieldParams& p, std::uint64_t seed) {
   Field field;
   field.params = p;
   // With routeThroughGaps the walls' lines and gaps are drawn first (from their own stream) so the
-  // route can aim at them; otherwise each wall is drawn where its objects are, in the original order.
+  // route can aim at them; otherwise each wall is drawn where its objects are, in the original
+  // order.
   std::vector<Wall> walls;
   if (p.routeThroughGaps) {
     Rng wallRng = Rng::derive(seed, 0x6A95);
@@ -126,16 +130,16 @@ Field generateField(const FieldParams& p, std::uint64_t seed) {
   }
   auto& objs = field.objects;
   for (int i = 0; i < p.rockCount; ++i) {
-    objs.push_back({ObjectKind::Rock, rng.uniform(0, p.width), rng.uniform(0, p.height), rng.uniform(0.4, 1.4),
-                    kLethalCost});
+    objs.push_back({ObjectKind::Rock, rng.uniform(0, p.width), rng.uniform(0, p.height),
+                    rng.uniform(0.4, 1.4), kLethalCost});
   }
   for (int c = 0; c < p.treeClusters; ++c) {
     const double cx = rng.uniform(0, p.width);
     const double cy = rng.uniform(0, p.height);
     const int n = 4 + static_cast<int>(rng.below(9));
     for (int i = 0; i < n; ++i) {
-      objs.push_back({ObjectKind::Tree, cx + rng.normal(0.0, 2.5), cy + rng.normal(0.0, 2.5), rng.uniform(0.3, 0.8),
-                      kLethalCost});
+      objs.push_back({ObjectKind::Tree, cx + rng.normal(0.0, 2.5), cy + rng.normal(0.0, 2.5),
+                      rng.uniform(0.3, 0.8), kLethalCost});
     }
   }
   for (int w = 0; w < p.walls; ++w) {
@@ -146,8 +150,8 @@ Field generateField(const FieldParams& p, std::uint64_t seed) {
     }
   }
   for (int i = 0; i < p.vegetationPatches; ++i) {
-    objs.push_back({ObjectKind::Vegetation, rng.uniform(0, p.width), rng.uniform(0, p.height), rng.uniform(2.0, 6.0),
-                    static_cast<std::uint8_t>(rng.uniform(80, 200))});
+    objs.push_back({ObjectKind::Vegetation, rng.uniform(0, p.width), rng.uniform(0, p.height),
+                    rng.uniform(2.0, 6.0), static_cast<std::uint8_t>(rng.uniform(80, 200))});
   }
   // Keep the drive itself drivable: no lethal object within clearRadius of the route.
   std::erase_if(objs, [&](const FieldObject& o) {

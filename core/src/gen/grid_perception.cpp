@@ -14,11 +14,14 @@ namespace hyposcope {
 
 namespace {
 
-bool isCostly(std::uint8_t c) { return c >= 1 && c <= kMaxTraversableCost; }
+bool isCostly(std::uint8_t c) {
+  return c >= 1 && c <= kMaxTraversableCost;
+}
 
 // Pieces of the cells for which `member` holds: connected (8-neighbour) within tiles of
 // `tile` x `tile` cells, so a long wall becomes many pieces that flicker independently.
-std::vector<GridTruth::Piece> splitPieces(const CostMap& map, int tile, bool (*member)(std::uint8_t)) {
+std::vector<GridTruth::Piece> splitPieces(const CostMap& map, int tile,
+                                          bool (*member)(std::uint8_t)) {
   const int w = map.width();
   const int h = map.height();
   std::vector<std::uint8_t> seen(map.cellCount(), 0);
@@ -116,8 +119,8 @@ GridTruth GridTruth::build(CostMap truth, double pieceSize) {
   return g;
 }
 
-CostMap perceiveGrid(const GridTruth& gt, const PerceptionParams& p, const Pose2& robot, const Pose2& drift,
-                     std::uint64_t seed, int cycle) {
+CostMap perceiveGrid(const GridTruth& gt, const PerceptionParams& p, const Pose2& robot,
+                     const Pose2& drift, std::uint64_t seed, int cycle) {
   const CostMap& truth = gt.truth();
   const int w = truth.width();
   const double r = truth.resolution();
@@ -145,7 +148,8 @@ CostMap perceiveGrid(const GridTruth& gt, const PerceptionParams& p, const Pose2
     }
     if (rng.chance(p.phantomRate)) {
       const std::uint32_t i = piece.cells[rng.below(piece.cells.size())];
-      paintLethal((i % w + 0.5) * r, (i / w + 0.5) * r, rng.uniform(0.5, 1.2));
+      paintLethal((static_cast<double>(i % w) + 0.5) * r, (static_cast<double>(i / w) + 0.5) * r,
+                  rng.uniform(0.5, 1.2));
     }
   }
 

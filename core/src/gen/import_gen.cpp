@@ -19,11 +19,13 @@ namespace {
 
 Result<CostMap> loadTruth(const ImportSource& source) {
   std::string ext = source.map.extension().string();
-  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
+  std::transform(ext.begin(), ext.end(), ext.begin(),
+                 [](unsigned char c) { return std::tolower(c); });
   if (ext == ".map") return readMovingAiMap(source.map, source.resolution);
   if (ext == ".yaml" || ext == ".yml") return readRosMap(source.map);
-  return makeError(ErrorKind::Unsupported, source.map.string() + ": unknown map extension '" + ext +
-                                               "' (expected .yaml/.yml for a ROS map or .map for Moving AI)");
+  return makeError(ErrorKind::Unsupported,
+                   source.map.string() + ": unknown map extension '" + ext +
+                       "' (expected .yaml/.yml for a ROS map or .map for Moving AI)");
 }
 
 std::string fixed(double v, int digits = 2) {
@@ -38,7 +40,8 @@ std::string scenarioName(std::size_t row) {
   return os.str();
 }
 
-void noteSkip(ImportReport& report, nlohmann::json& record, const std::string& what, std::ostream* progress) {
+void noteSkip(ImportReport& report, nlohmann::json& record, const std::string& what,
+              std::ostream* progress) {
   ++report.skipped;
   if (report.skipReasons.size() < 20) report.skipReasons.push_back(what);
   if (record.size() < 200) record.push_back(what);
@@ -47,9 +50,10 @@ void noteSkip(ImportReport& report, nlohmann::json& record, const std::string& w
 
 // One problem per scenario row: the robot at the start facing along the shortest route to the
 // goal; its older maps were perceived from points behind it on the straight line it came along.
-Result<void> scenarioProblems(const GeneratorParams& params, const ImportSource& source, const GridTruth& gt,
-                              const gen::DrivableGrid& grid, const std::filesystem::path& folder,
-                              gen::MapWriter& maps, ImportReport& report, nlohmann::json& skipped,
+Result<void> scenarioProblems(const GeneratorParams& params, const ImportSource& source,
+                              const GridTruth& gt, const gen::DrivableGrid& grid,
+                              const std::filesystem::path& folder, gen::MapWriter& maps,
+                              ImportReport& report, nlohmann::json& skipped,
                               std::ostream* progress) {
   auto entries = readScenario(*source.scen);
   if (!entries.ok()) return entries.error();
@@ -62,16 +66,18 @@ Result<void> scenarioProblems(const GeneratorParams& params, const ImportSource&
     ++report.scenarios;
     const std::string where = scen + " row " + std::to_string(row + 1);
     if (e.mapWidth != truth.width() || e.mapHeight != truth.height()) {
-      return makeError(ErrorKind::Invalid, where + ": the scenario is for a " + std::to_string(e.mapWidth) + "x" +
-                                               std::to_string(e.mapHeight) + " map, but " + source.map.string() +
-                                               " is " + std::to_string(truth.width()) + "x" +
-                                               std::to_string(truth.height()));
+      return makeError(ErrorKind::Invalid,
+                       where + ": the scenario is for a " + std::to_string(e.mapWidth) + "x" +
+                           std::to_string(e.mapHeight) + " map, but " + source.map.string() +
+                           " is " + std::to_string(truth.width()) + "x" +
+                           std::to_string(truth.height()));
     }
     const CellIndex from{e.startX, truth.height() - 1 - e.startY};
     const CellIndex to{e.goalX, truth.height() - 1 - e.goalY};
     auto describe = [&](const char* what, CellIndex c) {
-      return where + ": " + what + " (" + std::to_string(c.x) + ", " + std::to_string(c.y) + ") has " +
-             fixed(grid.clearance(c.x, c.y)) + " m of clearance, the vehicle needs " + fixed(grid.needed());
+      return where + ": " + what + " (" + std::to_string(c.x) + ", " + std::to_string(c.y) +
+             ") has " + fixed(grid.clearance(c.x, c.y)) + " m of clearance, the vehicle needs " +
+             fixed(grid.needed());
     };
     if (!grid.drivable(from.x, from.y)) {
       noteSkip(report, skipped, describe("start", from), progress);
@@ -83,7 +89,8 @@ Result<void> scenarioProblems(const GeneratorParams& params, const ImportSource&
     }
     const auto cells = grid.shortestPath(from, to);
     if (!cells) {
-      noteSkip(report, skipped, where + ": the goal cannot be reached with the vehicle's clearance", progress);
+      noteSkip(report, skipped, where + ": the goal cannot be reached with the vehicle's clearance",
+               progress);
       continue;
     }
     const gen::Route route = grid.toRoute(*cells);
@@ -124,12 +131,15 @@ Result<void> scenarioProblems(const GeneratorParams& params, const ImportSource&
     }
     const std::string id = scenarioName(row);
     std::vector<CostMap> perceived;
+    perceived.reserve(static_cast<std::size_t>(hyps));
     for (int c = 0; c < hyps; ++c) {
-      perceived.push_back(perceiveGrid(gt, params.perception, cycles[c].robot, cycles[c].drift, seed, c));
+      perceived.push_back(
+          perceiveGrid(gt, params.perception, cycles[c].robot, cycles[c].drift, seed, c));
     }
     Problem p;
     p.name = params.name + "-" + id;
-    for (int h = 0; h < hyps; ++h) p.mapPaths.push_back("maps/" + id + "_c" + std::to_string(hyps - 1 - h) + ".yaml");
+    for (int h = 0; h < hyps; ++h)
+      p.mapPaths.push_back("maps/" + id + "_c" + std::to_string(hyps - 1 - h) + ".yaml");
     p.vehicle = params.vehicle;
     p.lattice = params.lattice;
     const gen::DriveCycle& now = cycles.back();
@@ -141,12 +151,14 @@ Result<void> scenarioProblems(const GeneratorParams& params, const ImportSource&
     p.goal.positionTolerance = params.drive.goalTolerance;
     std::string why;
     const CostMap& primary = perceived.back();
-    if (gen::validInMap(p, maps.crop() ? gen::cropToKnown(primary) : primary, why) != gen::Validity::Valid) {
+    if (gen::validInMap(p, maps.crop() ? gen::cropToKnown(primary) : primary, why) !=
+        gen::Validity::Valid) {
       noteSkip(report, skipped, where + ": " + why, progress);
       continue;
     }
     for (int c = 0; c < hyps; ++c) {
-      if (auto w = maps.write(id + "_c" + std::to_string(c), perceived[c]); !w.ok()) return w.error();
+      if (auto w = maps.write(id + "_c" + std::to_string(c), perceived[c]); !w.ok())
+        return w.error();
     }
     const std::filesystem::path file = folder / (p.name + ".json");
     if (auto w = writeProblem(p, file); !w.ok()) return w.error();
@@ -186,19 +198,23 @@ Result<ImportReport> generateFromMap(const GeneratorParams& params, const Import
   auto truth = loadTruth(source);
   if (!truth.ok()) return truth.error();
   const GridTruth gt = GridTruth::build(std::move(truth).value(), params.perception.pieceSize);
-  const double needed = 0.5 * std::max(params.vehicle.length, params.vehicle.width) + source.clearance;
+  const double needed =
+      0.5 * std::max(params.vehicle.length, params.vehicle.width) + source.clearance;
   const gen::DrivableGrid grid = gen::DrivableGrid::build(gt.truth(), needed);
   if (grid.drivableCount() == 0) {
-    return makeError(ErrorKind::Invalid, source.map.string() + ": no cell has the " + fixed(needed) +
-                                             " m of clearance the vehicle needs (half its length " +
-                                             fixed(0.5 * std::max(params.vehicle.length, params.vehicle.width)) +
-                                             " m + --clearance " + fixed(source.clearance) +
-                                             " m); try a smaller vehicle (--set vehicle.length=...,vehicle.width=...)"
-                                             " or, for a Moving AI map, a larger --resolution");
+    return makeError(ErrorKind::Invalid,
+                     source.map.string() + ": no cell has the " + fixed(needed) +
+                         " m of clearance the vehicle needs (half its length " +
+                         fixed(0.5 * std::max(params.vehicle.length, params.vehicle.width)) +
+                         " m + --clearance " + fixed(source.clearance) +
+                         " m); try a smaller vehicle (--set vehicle.length=...,vehicle.width=...)"
+                         " or, for a Moving AI map, a larger --resolution");
   }
   std::error_code ec;
   std::filesystem::create_directories(folder / "maps", ec);
-  if (ec) return makeError(ErrorKind::Io, folder.string() + ": cannot create the folder: " + ec.message());
+  if (ec)
+    return makeError(ErrorKind::Io,
+                     folder.string() + ": cannot create the folder: " + ec.message());
 
   ImportReport report;
   report.index.name = params.name;
@@ -212,7 +228,9 @@ Result<ImportReport> generateFromMap(const GeneratorParams& params, const Import
                      {"clearance", source.clearance},
                      {"limit", source.limit}};
   if (source.scen) {
-    if (auto r = scenarioProblems(params, source, gt, grid, folder, maps, report, skipped, progress); !r.ok()) {
+    if (auto r =
+            scenarioProblems(params, source, gt, grid, folder, maps, report, skipped, progress);
+        !r.ok()) {
       return r.error();
     }
     extra["scenarios"] = report.scenarios;
@@ -223,9 +241,12 @@ Result<ImportReport> generateFromMap(const GeneratorParams& params, const Import
     report.routeLength = gen::routeLength(route);
     if (report.routeLength < params.drive.firstCycleAt + params.drive.goalAheadMin) {
       return makeError(ErrorKind::Invalid,
-                       source.map.string() + ": the drive's route through the drivable space is only " +
-                           fixed(report.routeLength, 1) + " m long, too short for a goal drive.goal_ahead_min = " +
-                           fixed(params.drive.goalAheadMin, 1) + " m ahead (lower it with --set drive.goal_ahead_min=...)");
+                       source.map.string() +
+                           ": the drive's route through the drivable space is only " +
+                           fixed(report.routeLength, 1) +
+                           " m long, too short for a goal drive.goal_ahead_min = " +
+                           fixed(params.drive.goalAheadMin, 1) +
+                           " m ahead (lower it with --set drive.goal_ahead_min=...)");
     }
     const std::vector<gen::DriveCycle> cycles = gen::planDrive(route, params, seed);
     gen::DriveTally tally;
@@ -234,8 +255,8 @@ Result<ImportReport> generateFromMap(const GeneratorParams& params, const Import
     };
     GenerateOptions options;
     options.progress = progress;
-    if (auto w = gen::writeDriveProblems(params, route, cycles, 0, seed, perceiveCycle, options, folder, maps,
-                                         report.index, tally);
+    if (auto w = gen::writeDriveProblems(params, route, cycles, 0, seed, perceiveCycle, options,
+                                         folder, maps, report.index, tally);
         !w.ok()) {
       return w.error();
     }

@@ -17,8 +17,9 @@ void paintTerrain(CostMap& map, double amplitude, std::uint64_t seed) {
   for (auto& w : waves) {
     const double wavelength = rng.uniform(12.0, 40.0);
     const double angle = rng.uniform(0.0, 6.283185307179586);
-    w = {std::cos(angle) * 6.283185307179586 / wavelength, std::sin(angle) * 6.283185307179586 / wavelength,
-         rng.uniform(0.0, 6.283185307179586), rng.uniform(0.5, 1.0)};
+    w = {std::cos(angle) * 6.283185307179586 / wavelength,
+         std::sin(angle) * 6.283185307179586 / wavelength, rng.uniform(0.0, 6.283185307179586),
+         rng.uniform(0.5, 1.0)};
     total += w.weight;
   }
   const double r = map.resolution();
@@ -30,7 +31,8 @@ void paintTerrain(CostMap& map, double amplitude, std::uint64_t seed) {
       for (const auto& w : waves) v += w.weight * std::sin(w.kx * x + w.ky * y + w.phase);
       // Only the upper half of the wave field costs anything: open ground stays mostly free.
       const double c = std::max(0.0, v / total) * amplitude;
-      map.mutableData()[static_cast<std::size_t>(cy) * map.width() + cx] = static_cast<std::uint8_t>(std::lround(c));
+      map.mutableData()[static_cast<std::size_t>(cy) * map.width() + cx] =
+          static_cast<std::uint8_t>(std::lround(c));
     }
   }
 }
@@ -54,8 +56,8 @@ void paintDisc(CostMap& map, double lx, double ly, double radius, std::uint8_t c
   }
 }
 
-std::vector<std::pair<std::size_t, std::uint8_t>> cellsWithin(const CostMap& map, double lx, double ly,
-                                                              double radius) {
+std::vector<std::pair<std::size_t, std::uint8_t>> cellsWithin(const CostMap& map, double lx,
+                                                              double ly, double radius) {
   std::vector<std::pair<std::size_t, std::uint8_t>> out;
   if (!(radius > 0.0)) return out;
   const double r = map.resolution();
@@ -94,8 +96,10 @@ void maskToSensor(CostMap& map, const PerceptionParams& p, const Pose2& robot) {
       const double dy = (cy + 0.5) * r - robot.y;
       const double d2 = dx * dx + dy * dy;
       bool visible = d2 <= range2;
-      if (visible && d2 > 4.0) visible = std::abs(wrapAngle(std::atan2(dy, dx) - robot.yaw)) <= p.fieldOfView / 2;
-      if (!visible) map.mutableData()[static_cast<std::size_t>(cy) * map.width() + cx] = kUnknownCost;
+      if (visible && d2 > 4.0)
+        visible = std::abs(wrapAngle(std::atan2(dy, dx) - robot.yaw)) <= p.fieldOfView / 2;
+      if (!visible)
+        map.mutableData()[static_cast<std::size_t>(cy) * map.width() + cx] = kUnknownCost;
     }
   }
 }

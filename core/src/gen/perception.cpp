@@ -8,8 +8,8 @@
 
 namespace hyposcope {
 
-CostMap perceive(const Field& field, const PerceptionParams& p, const Pose2& robot, const Pose2& drift,
-                 std::uint64_t seed, int cycle) {
+CostMap perceive(const Field& field, const PerceptionParams& p, const Pose2& robot,
+                 const Pose2& drift, std::uint64_t seed, int cycle) {
   const CostMap& truth = field.truth;
   // State-estimation error: the whole map is rotated about the robot and shifted.
   const double c = std::cos(drift.yaw);
@@ -39,12 +39,14 @@ CostMap perceive(const Field& field, const PerceptionParams& p, const Pose2& rob
       case ObjectKind::Vegetation: {
         gen::paintDisc(map, o.x, o.y, radius, o.cost);
         // Vegetation sometimes classified lethal (its dense core) ...
-        if (rng.chance(p.vegetationLethal)) gen::paintDisc(map, o.x, o.y, radius * 0.5, kLethalCost);
+        if (rng.chance(p.vegetationLethal))
+          gen::paintDisc(map, o.x, o.y, radius * 0.5, kLethalCost);
         // ... and phantom lethal blobs inside it.
         if (rng.chance(p.phantomRate)) {
           const double a = rng.uniform(0.0, 2 * M_PI);
           const double d = rng.uniform(0.0, radius * 0.7);
-          gen::paintDisc(map, o.x + d * std::cos(a), o.y + d * std::sin(a), rng.uniform(0.5, 1.2), kLethalCost);
+          gen::paintDisc(map, o.x + d * std::cos(a), o.y + d * std::sin(a), rng.uniform(0.5, 1.2),
+                         kLethalCost);
         }
         break;
       }

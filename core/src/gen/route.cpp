@@ -28,7 +28,8 @@ DrivableGrid DrivableGrid::build(const CostMap& truth, double needed) {
   for (int y = 0; y < truth.height(); ++y) {
     for (int x = 0; x < truth.width(); ++x) {
       const std::uint8_t c = truth.cellCostUnchecked(x, y);
-      grid[static_cast<std::size_t>(y + 1) * w + x + 1] = (c == kLethalCost || c == kUnknownCost) ? 0.0 : kInf;
+      grid[static_cast<std::size_t>(y + 1) * w + x + 1] =
+          (c == kLethalCost || c == kUnknownCost) ? 0.0 : kInf;
     }
   }
   squaredDistanceTransform(grid, w, h);
@@ -60,7 +61,8 @@ DrivableGrid DrivableGrid::build(const CostMap& truth, double needed) {
       for (int dy = -1; dy <= 1; ++dy) {
         for (int dx = -1; dx <= 1; ++dx) {
           if ((dx == 0 && dy == 0) || !g.drivable(cx + dx, cy + dy)) continue;
-          if (dx != 0 && dy != 0 && (!g.drivable(cx + dx, cy) || !g.drivable(cx, cy + dy))) continue;
+          if (dx != 0 && dy != 0 && (!g.drivable(cx + dx, cy) || !g.drivable(cx, cy + dy)))
+            continue;
           const std::size_t nidx = static_cast<std::size_t>(cy + dy) * truth.width() + cx + dx;
           if (g.component_[nidx] >= 0) continue;
           g.component_[nidx] = id;
@@ -70,7 +72,8 @@ DrivableGrid DrivableGrid::build(const CostMap& truth, double needed) {
     }
   }
   for (std::size_t k = 0; k < sizes.size(); ++k) {
-    if (g.largest_ < 0 || sizes[k] > sizes[static_cast<std::size_t>(g.largest_)]) g.largest_ = static_cast<int>(k);
+    if (g.largest_ < 0 || sizes[k] > sizes[static_cast<std::size_t>(g.largest_)])
+      g.largest_ = static_cast<int>(k);
     g.drivableCount_ += sizes[k];
   }
   return g;
@@ -81,7 +84,9 @@ double DrivableGrid::clearance(int cx, int cy) const {
   return clearance_[static_cast<std::size_t>(cy) * truth_->width() + cx];
 }
 
-bool DrivableGrid::drivable(int cx, int cy) const { return truth_->inBounds(cx, cy) && clearance(cx, cy) >= needed_; }
+bool DrivableGrid::drivable(int cx, int cy) const {
+  return truth_->inBounds(cx, cy) && clearance(cx, cy) >= needed_;
+}
 
 int DrivableGrid::component(int cx, int cy) const {
   if (!truth_->inBounds(cx, cy)) return -1;
@@ -119,8 +124,9 @@ void DrivableGrid::search(CellIndex from, std::optional<CellIndex> to, std::vect
         if (dx != 0 && dy != 0 && (!drivable(cx + dx, cy) || !drivable(cx, cy + dy))) continue;
         const auto n = static_cast<std::int32_t>((cy + dy) * w + cx + dx);
         const double step = (dx != 0 && dy != 0 ? std::sqrt(2.0) : 1.0) * r;
-        const double nc = c + step * 0.5 * (stepFactor(static_cast<std::size_t>(i)) +
-                                            stepFactor(static_cast<std::size_t>(n)));
+        const double nc = c + step * 0.5 *
+                                  (stepFactor(static_cast<std::size_t>(i)) +
+                                   stepFactor(static_cast<std::size_t>(n)));
         if (nc < cost[static_cast<std::size_t>(n)]) {
           cost[static_cast<std::size_t>(n)] = nc;
           parent[static_cast<std::size_t>(n)] = i;
@@ -135,15 +141,18 @@ namespace {
 
 std::vector<CellIndex> walkBack(const std::vector<std::int32_t>& parent, std::int32_t end, int w) {
   std::vector<CellIndex> path;
-  for (std::int32_t i = end; i >= 0; i = parent[static_cast<std::size_t>(i)]) path.push_back({i % w, i / w});
+  for (std::int32_t i = end; i >= 0; i = parent[static_cast<std::size_t>(i)])
+    path.push_back({i % w, i / w});
   std::reverse(path.begin(), path.end());
   return path;
 }
 
 }  // namespace
 
-std::optional<std::vector<CellIndex>> DrivableGrid::shortestPath(CellIndex from, CellIndex to) const {
-  if (!drivable(from.x, from.y) || !drivable(to.x, to.y) || component(from.x, from.y) != component(to.x, to.y)) {
+std::optional<std::vector<CellIndex>> DrivableGrid::shortestPath(CellIndex from,
+                                                                 CellIndex to) const {
+  if (!drivable(from.x, from.y) || !drivable(to.x, to.y) ||
+      component(from.x, from.y) != component(to.x, to.y)) {
     return std::nullopt;
   }
   std::vector<double> cost;
@@ -160,7 +169,8 @@ std::vector<CellIndex> DrivableGrid::pathToFarthest(CellIndex from) const {
   search(from, std::nullopt, cost, parent);
   std::int32_t best = static_cast<std::int32_t>(from.y * truth_->width() + from.x);
   for (std::size_t i = 0; i < cost.size(); ++i) {
-    if (cost[i] != kInf && cost[i] > cost[static_cast<std::size_t>(best)]) best = static_cast<std::int32_t>(i);
+    if (cost[i] != kInf && cost[i] > cost[static_cast<std::size_t>(best)])
+      best = static_cast<std::int32_t>(i);
   }
   return walkBack(parent, best, truth_->width());
 }
@@ -173,7 +183,9 @@ std::optional<CellIndex> DrivableGrid::randomCell(std::uint64_t seed) const {
   std::size_t pick = rng.below(count);
   for (std::size_t i = 0; i < component_.size(); ++i) {
     if (component_[i] != largest_) continue;
-    if (pick-- == 0) return CellIndex{static_cast<int>(i % truth_->width()), static_cast<int>(i / truth_->width())};
+    if (pick-- == 0)
+      return CellIndex{static_cast<int>(i % truth_->width()),
+                       static_cast<int>(i / truth_->width())};
   }
   return std::nullopt;
 }

@@ -28,7 +28,8 @@ class DrivableGrid {
 
   // Shortest path (8-neighbour, no corner cutting) from `from` to `to`, the step cost raised near
   // obstacles so routes keep to the middle of passages. nullopt when not connected.
-  [[nodiscard]] std::optional<std::vector<CellIndex>> shortestPath(CellIndex from, CellIndex to) const;
+  [[nodiscard]] std::optional<std::vector<CellIndex>> shortestPath(CellIndex from,
+                                                                   CellIndex to) const;
   // The drivable cell farthest (by the same cost) from `from`, and the path to it.
   [[nodiscard]] std::vector<CellIndex> pathToFarthest(CellIndex from) const;
   // A drivable cell of the largest component chosen by the seed.
