@@ -322,8 +322,20 @@ int runFigure(const Argv& argv) {
       if (m == Mode::VEH) return Rgba{230, 159, 0, 255};
       return pal.multiHypothesis;
     };
+    // The region: every mode's trajectory, start and goal, with a margin (the maps reach far beyond).
+    Bounds2 region{problem->start.x, problem->start.y, problem->start.x, problem->start.y};
+    auto grow = [&](double x, double y) {
+      region = {std::min(region.minX, x), std::min(region.minY, y), std::max(region.maxX, x), std::max(region.maxY, y)};
+    };
+    grow(problem->goal.x, problem->goal.y);
+    for (const auto& pl : planned) {
+      for (const auto& q : pl.result.trajectory) grow(q.x, q.y);
+    }
+    const double pad = std::max(6.0, 0.15 * std::max(region.maxX - region.minX, region.maxY - region.minY));
+    region = {region.minX - pad, region.minY - pad, region.maxX + pad, region.maxY + pad};
     for (std::size_t h = 0; h < problem->world.size() && h < 3; ++h) {
       Panel panel;
+      panel.region = region;
       panel.title = std::string(h == 0 ? "newest map (primary)" : h == 1 ? "previous map" : "map before that") +
                     " - hypothesis " + std::to_string(h);
       panel.layers.push_back({"maps", true, ImageLayer{source->map(h), ColorMap::grey(), 1.0f}});

@@ -346,7 +346,7 @@ Result<Scene> buildScene(const TraceState& s, const SceneSource& source, const T
       if (!n.stateKnown) continue;
       switch (n.status) {
         case ReplayStatus::Open:
-          open.markers.push_back({geo.position(n.state), 1.6f, pal.open, MarkerShape::Square});
+          open.markers.push_back({geo.position(n.state), 1.2f, pal.open.withAlpha(170), MarkerShape::Square});
           break;
         case ReplayStatus::Removed:
           revised.markers.push_back({geo.position(n.state), 2.2f, pal.revised, MarkerShape::Circle});
@@ -382,6 +382,32 @@ Result<Scene> buildScene(const TraceState& s, const SceneSource& source, const T
   }
   const std::vector<Point2> solution = want("solution") ? solutionPolyline(s, source, o.curveSampleSpacing) : std::vector<Point2>{};
 
+  // Without a region, show where the search was (every node it reached, start and goal) with a
+  // margin, not the whole map: field maps are mostly unknown space beyond the sensor.
+  std::optional<Bounds2> searchRegion;
+  {
+    const Problem& p = source.problem();
+    Bounds2 b{p.start.x, p.start.y, p.start.x, p.start.y};
+    auto grow = [&](double x, double y) {
+      b.minX = std::min(b.minX, x);
+      b.minY = std::min(b.minY, y);
+      b.maxX = std::max(b.maxX, x);
+      b.maxY = std::max(b.maxY, y);
+    };
+    grow(p.goal.x - p.goal.positionTolerance, p.goal.y - p.goal.positionTolerance);
+    grow(p.goal.x + p.goal.positionTolerance, p.goal.y + p.goal.positionTolerance);
+    for (ContextId c : s.contextStack()) {
+      for (NodeId id = 0; id < s.nodeCount(c); ++id) {
+        const ReplayNode n = s.node(id, c);
+        if (!n.stateKnown || n.status == ReplayStatus::New) continue;
+        const Point2 q = geo.position(n.state);
+        grow(q.x, q.y);
+      }
+    }
+    const double pad = std::max(5.0, 0.12 * std::max(b.maxX - b.minX, b.maxY - b.minY));
+    searchRegion = Bounds2{b.minX - pad, b.minY - pad, b.maxX + pad, b.maxY + pad};
+  }
+
   Scene scene;
   scene.background = pal.background;
   for (const auto& spec : panels) {
@@ -394,7 +420,7 @@ Result<Scene> buildScene(const TraceState& s, const SceneSource& source, const T
       panel.title = "hypotheses";
       for (std::uint32_t h : spec.hypotheses) panel.title += " " + std::to_string(h);
     }
-    panel.region = o.region;
+    panel.region = o.region ? o.region : searchRegion;
     panel.scaleBar = want("scale_bar");
     if (!panel.region) {
       std::optional<Bounds2> b;

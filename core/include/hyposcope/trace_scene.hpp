@@ -69,7 +69,7 @@ struct TraceViewOptions {
   std::vector<ScenePanelSpec> panels;      // empty: one panel per hypothesis (at most 3), SH/VEH: primary only
   Palette palette = Palette::paper();
   float mapOpacity = 1.0f;
-  std::optional<Bounds2> region;           // world rectangle; nullopt = every map's extent
+  std::optional<Bounds2> region;           // world rectangle; nullopt = where the search went, with a margin
   double curveSampleSpacing = 0.4;         // m between the points drawn along a primitive
   float expansionWidthPx = 0.75f;
 };
