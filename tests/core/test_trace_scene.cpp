@@ -126,8 +126,20 @@ TEST(TraceScene, OptionsChooseLayersAndPanels) {
   // SH shows the primary only; the suggested size follows the panel aspect.
   const Planned sh = plan(Mode::SH, 13, 3);
   Replay rsh(sh.trace);
-  auto shScene = buildScene(rsh.stateAt(sh.trace.size() - 1).value(), source).value();
+  const TraceState shState = rsh.stateAt(sh.trace.size() - 1).value();
+  auto shScene = buildScene(shState, source).value();
   EXPECT_EQ(shScene.panels.size(), 1u);
+  // By default the panel frames the search: start, goal and every reached node lie inside.
+  ASSERT_TRUE(shScene.panels[0].region.has_value());
+  const Bounds2 r = *shScene.panels[0].region;
+  EXPECT_TRUE(r.contains(sh.problem.start.x, sh.problem.start.y));
+  EXPECT_TRUE(r.contains(sh.problem.goal.x, sh.problem.goal.y));
+  for (const Point2& q : std::get<PolylineLayer>(shScene.panels[0].findLayer("expansions")->content).points()) {
+    ASSERT_TRUE(r.contains(q.x, q.y)) << q.x << ", " << q.y;
+  }
+  TraceViewOptions whole;
+  whole.region = sh.problem.world.at(0).worldBounds();
+  shScene = buildScene(shState, source, whole).value();
   const auto [w, h] = suggestedImageSize(shScene, 1000);
   EXPECT_EQ(w, 1000);
   EXPECT_NEAR(static_cast<double>(h), (1000 - 16) * 16.0 / 24.0 + 16 + 18, 3.0) << "24 m x 16 m maps";
