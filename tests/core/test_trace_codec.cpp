@@ -3,11 +3,16 @@
 // the offset, and CRC32 and the varint widths match the documented layout.
 #include <gtest/gtest.h>
 
+#include <fstream>
+#include <iterator>
+#include <random>
 #include <set>
 #include <string>
 
 #include "hyposcope/trace_codec.hpp"
+#include "hyposcope/trace_file.hpp"
 #include "hyposcope/trace_json.hpp"
+#include "trace/frame.hpp"
 #include "trace_fixtures.hpp"
 
 namespace hyposcope {
@@ -98,6 +103,87 @@ TEST(TraceCodec, Crc32MatchesTheStandardCheckValue) {
   EXPECT_EQ(traceCrc32({}), 0u);
   const auto* p = reinterpret_cast<const std::uint8_t*>(s.data());
   EXPECT_EQ(traceCrc32Update(traceCrc32({p, 4}), {p + 4, 5}), 0xCBF43926u);
+}
+
+// The encoder was rewritten for speed (raw-pointer writes, a repeated time as one byte); the bytes
+// must still be those of the released v1 format: every chunk of the committed v1 sample, re-encoded
+// from its events, gives back the chunk's payload byte for byte.
+TEST(TraceCodec, EncoderWritesTheReleasedV1BytesExactly) {
+  const auto path = std::filesystem::path(HYPOSCOPE_SOURCE_DIR) / "tests/data/traces/trace_v1.hpstrace";
+  std::ifstream in(path, std::ios::binary);
+  ASSERT_TRUE(in) << path;
+  const std::vector<std::uint8_t> file((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  auto trace = TraceFile::open(path);
+  ASSERT_TRUE(trace.ok()) << trace.error().describe();
+  ASSERT_GT(trace->chunks().size(), 3u);
+  for (std::size_t i = 0; i < trace->chunks().size(); ++i) {
+    const TraceChunkInfo& c = trace->chunks()[i];
+    ASSERT_LE(c.offset + kTraceFrameHeaderSize + c.storedSize, file.size());
+    auto header = trace_detail::parseFrameHeader({file.data() + c.offset, kTraceFrameHeaderSize});
+    ASSERT_TRUE(header.ok()) << header.error().describe();
+    auto raw = trace_detail::unpackPayload(*header, {file.data() + c.offset + kTraceFrameHeaderSize, c.storedSize});
+    ASSERT_TRUE(raw.ok()) << raw.error().describe();
+    auto events = trace->readChunk(i);
+    ASSERT_TRUE(events.ok()) << events.error().describe();
+    std::vector<std::uint8_t> again;
+    TraceRecordState state{c.firstSeq, 0};
+    for (const Event& e : *events) encodeTraceEvent(e, state, again);
+    EXPECT_EQ(again, *raw) << "chunk " << i;
+    // The writer's entry point, filling a working buffer, writes the same bytes.
+    std::vector<std::uint8_t> buffer(7);  // too small on purpose: it must grow
+    std::size_t used = 0;
+    state = TraceRecordState{c.firstSeq, 0};
+    for (const Event& e : *events) used = encodeTraceEventAt(e, state, buffer, used);
+    ASSERT_EQ(used, raw->size());
+    EXPECT_TRUE(std::equal(raw->begin(), raw->end(), buffer.begin())) << "chunk " << i;
+  }
+}
+
+// Repeated times take the one-byte path; it must agree with the arithmetic path in every case,
+// including after a raw (non-nanosecond) time and for -0.0, which only looks equal to 0.0.
+TEST(TraceCodec, RepeatedTimesRoundTripAfterEveryKindOfTime) {
+  std::vector<Event> events;
+  std::uint64_t seq = 0;
+  for (double t : {0.0, 0.0, 1e-9, 1e-9, 0.1234567891234, 0.1234567891234, 2e-9, -0.0, -0.0, 0.0, 5e-9, 5e-9,
+                   std::nan(""), std::nan(""), 3e-9}) {
+    events.push_back(Event{seq++, 0, t, GoalReached{1, 2.0}});
+  }
+  const auto bytes = encodeAll(events);
+  auto decoded = decodeTraceEvents(bytes, 0, static_cast<std::uint32_t>(events.size()), "times");
+  ASSERT_TRUE(decoded.ok()) << decoded.error().describe();
+  EXPECT_EQ(firstDifference(events, *decoded), -1);
+  // A state set up by hand ({seq, ns}) never takes the shortcut: time 0.0 after 1000 ns is the
+  // delta -1000 (two bytes), even though its bits equal the state's zeroed cache.
+  std::vector<std::uint8_t> one;
+  TraceRecordState state{0, 1'000};
+  encodeTraceEvent(Event{0, 0, 0.0, GoalReached{1, 2.0}}, state, one);
+  EXPECT_EQ(one.size(), 3u + 2 + 1 + 8);
+  EXPECT_EQ(state.prevTimeNs, 0);
+}
+
+// The CRC runs eight bytes per step; it must equal the one-byte-per-step definition for every
+// length and alignment (the tail loop and the 8-byte loop both).
+TEST(TraceCodec, Crc32SlicedEqualsBytewise) {
+  std::vector<std::uint32_t> table(256);
+  for (std::uint32_t i = 0; i < 256; ++i) {
+    std::uint32_t c = i;
+    for (int k = 0; k < 8; ++k) c = (c & 1u) ? (0xEDB88320u ^ (c >> 1)) : (c >> 1);
+    table[i] = c;
+  }
+  auto bytewise = [&](const std::uint8_t* p, std::size_t n) {
+    std::uint32_t c = 0xFFFFFFFFu;
+    for (std::size_t i = 0; i < n; ++i) c = table[(c ^ p[i]) & 0xFFu] ^ (c >> 8);
+    return c ^ 0xFFFFFFFFu;
+  };
+  std::mt19937 rng(11);
+  std::vector<std::uint8_t> data(300);
+  for (auto& b : data) b = static_cast<std::uint8_t>(rng());
+  for (std::size_t start = 0; start < 9; ++start) {
+    for (std::size_t n = 0; start + n <= data.size(); n += 1 + n / 8) {
+      EXPECT_EQ(traceCrc32({data.data() + start, n}), bytewise(data.data() + start, n)) << start << "+" << n;
+    }
+  }
+  EXPECT_EQ(traceCrc32Update(traceCrc32({data.data(), 13}), {data.data() + 13, 200}), bytewise(data.data(), 213));
 }
 
 TEST(TraceCodec, RefusesDamagedRecordsWithTheOffset) {

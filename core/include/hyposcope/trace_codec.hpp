@@ -28,10 +28,20 @@ static_assert(kEventKindCount == kTraceCodecKindCount,
 struct TraceRecordState {
   std::uint64_t prevSeq = 0;
   std::int64_t prevTimeNs = 0;
+  // The previous record's time when it was stored as nanoseconds, so a repeated time (every edge
+  // of an expansion shares one) is written without arithmetic. Set only by the encoder.
+  std::uint64_t prevTimeBits = 0;
+  bool prevTimeExact = false;
 };
 
 // Appends the record of `event` to `out` and advances `state`.
 void encodeTraceEvent(const Event& event, TraceRecordState& state, std::vector<std::uint8_t>& out);
+
+// The same record written at buffer[used..]: `buffer` is working space whose size() is its
+// capacity, grown (resized) when the record's worst case does not fit. Returns the new count of
+// used bytes. This is the writer's hot path: no per-byte capacity check, no shrinking.
+[[nodiscard]] std::size_t encodeTraceEventAt(const Event& event, TraceRecordState& state,
+                                             std::vector<std::uint8_t>& buffer, std::size_t used);
 
 // Decodes exactly `count` records that must fill `bytes` exactly. On failure returns
 // ErrorKind::Corrupt whose message names `where` (e.g. "chunk at offset 1234") and the offset
