@@ -107,7 +107,9 @@ TEST(TraceRecovery, KilledMidWriteRecoversEveryCompleteChunk) {
     ASSERT_TRUE(file.ok()) << file.error().describe();
     EXPECT_TRUE(file->recovered());
     EXPECT_GE(file->chunks().size(), k.reportedChunks);
-    EXPECT_LE(file->chunks().size(), k.reportedChunks + 1u);  // one more may have landed unreported
+    // No upper bound from the reports: the worker writes queued chunks while the recording thread
+    // is descheduled (a loaded machine), so many may land unreported; the check that matters is
+    // below: whatever was recovered is exactly the stream's prefix, chunk for chunk.
     SyntheticSearch again(kSeed);
     const auto want = again.take(file->chunks().size() * kChunk);
     auto got = file->readAll();

@@ -42,7 +42,9 @@ struct TraceWriteOptions {
   std::uint32_t chunkEvents = kTraceDefaultChunkEvents;  // a chunk closes at this many events
   std::size_t chunkBytes = 1u << 20;  // ... or when its raw payload reaches this many bytes
   bool compress = true;               // try zstd; a chunk is stored raw unless zstd is smaller
-  int zstdLevel = 3;
+  // zstd level 1: on planner traces it stores 7.3 B/event against 7.0 at level 3, for about 60%
+  // of the compression time (docs/trace_format.md, "Size").
+  int zstdLevel = 1;
 };
 
 struct TraceChunkInfo {

@@ -34,37 +34,49 @@ std::vector<std::uint8_t> encodeFileHeader(std::uint32_t version, const std::str
   return out;
 }
 
-std::vector<std::uint8_t> encodeFrame(TraceFrameType type, std::span<const std::uint8_t> raw,
-                                      std::uint64_t firstSeq, std::uint32_t eventCount, bool compress,
-                                      int level, void* zstdContext) {
-  std::vector<std::uint8_t> stored;
-  TraceCodec codec = TraceCodec::Raw;
+PackedPayload packPayload(std::span<const std::uint8_t> raw, bool compress, int level, void* zstdContext,
+                          std::vector<std::uint8_t>& scratch) {
   if (compress && !raw.empty()) {
-    stored.resize(ZSTD_compressBound(raw.size()));
+    // `scratch` only grows, so zstd's output needs no zero-filling once it has its size.
+    const std::size_t bound = ZSTD_compressBound(raw.size());
+    if (scratch.size() < bound) scratch.resize(bound);
     ZSTD_CCtx* ctx = zstdContext ? static_cast<ZSTD_CCtx*>(zstdContext) : ZSTD_createCCtx();
-    const std::size_t n = ZSTD_compressCCtx(ctx, stored.data(), stored.size(), raw.data(), raw.size(), level);
+    const std::size_t n = ZSTD_compressCCtx(ctx, scratch.data(), scratch.size(), raw.data(), raw.size(), level);
     if (!zstdContext) ZSTD_freeCCtx(ctx);
-    if (!ZSTD_isError(n) && n < raw.size()) {
-      stored.resize(n);
-      codec = TraceCodec::Zstd;
-    }
+    if (!ZSTD_isError(n) && n < raw.size()) return {TraceCodec::Zstd, {scratch.data(), n}};
   }
-  if (codec == TraceCodec::Raw) stored.assign(raw.begin(), raw.end());
+  return {TraceCodec::Raw, raw};
+}
 
+std::array<std::uint8_t, kTraceFrameHeaderSize> encodeFrameHeader(TraceFrameType type, const PackedPayload& payload,
+                                                                  std::size_t rawSize, std::uint64_t firstSeq,
+                                                                  std::uint32_t eventCount) {
   std::vector<std::uint8_t> out;
-  out.reserve(kTraceFrameHeaderSize + stored.size());
+  out.reserve(kTraceFrameHeaderSize);
   ByteWriter w(out);
   w.bytes(kFrameMagic);
   w.u8(static_cast<std::uint8_t>(type));
-  w.u8(static_cast<std::uint8_t>(codec));
+  w.u8(static_cast<std::uint8_t>(payload.codec));
   w.u16(0);
-  w.u32(static_cast<std::uint32_t>(raw.size()));
-  w.u32(static_cast<std::uint32_t>(stored.size()));
+  w.u32(static_cast<std::uint32_t>(rawSize));
+  w.u32(static_cast<std::uint32_t>(payload.stored.size()));
   w.u64(firstSeq);
   w.u32(eventCount);
-  w.u32(traceCrc32(stored));
+  w.u32(traceCrc32(payload.stored));
   w.u32(traceCrc32(out));
-  w.bytes(stored);
+  std::array<std::uint8_t, kTraceFrameHeaderSize> header{};
+  std::memcpy(header.data(), out.data(), kTraceFrameHeaderSize);
+  return header;
+}
+
+std::vector<std::uint8_t> encodeFrame(TraceFrameType type, std::span<const std::uint8_t> raw,
+                                      std::uint64_t firstSeq, std::uint32_t eventCount, bool compress,
+                                      int level, void* zstdContext) {
+  std::vector<std::uint8_t> scratch;
+  const PackedPayload packed = packPayload(raw, compress, level, zstdContext, scratch);
+  const auto header = encodeFrameHeader(type, packed, raw.size(), firstSeq, eventCount);
+  std::vector<std::uint8_t> out(header.begin(), header.end());
+  out.insert(out.end(), packed.stored.begin(), packed.stored.end());
   return out;
 }
 

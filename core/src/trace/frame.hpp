@@ -2,6 +2,7 @@
 // docs/trace_format.md, shared by the writer, the reader and appendTraceBookmark.
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <span>
 #include <string>
@@ -46,6 +47,19 @@ struct FooterEntry {
 [[nodiscard]] std::vector<std::uint8_t> encodeFrame(TraceFrameType type, std::span<const std::uint8_t> raw,
                                                     std::uint64_t firstSeq, std::uint32_t eventCount,
                                                     bool compress, int level, void* zstdContext);
+// The same frame in two parts, for the writer's hot path: the payload as stored (zstd into
+// `scratch` when that is smaller, else `raw` itself, uncopied) and the 36-byte header for it.
+struct PackedPayload {
+  TraceCodec codec = TraceCodec::Raw;
+  std::span<const std::uint8_t> stored;
+};
+[[nodiscard]] PackedPayload packPayload(std::span<const std::uint8_t> raw, bool compress, int level,
+                                        void* zstdContext, std::vector<std::uint8_t>& scratch);
+[[nodiscard]] std::array<std::uint8_t, kTraceFrameHeaderSize> encodeFrameHeader(TraceFrameType type,
+                                                                                const PackedPayload& payload,
+                                                                                std::size_t rawSize,
+                                                                                std::uint64_t firstSeq,
+                                                                                std::uint32_t eventCount);
 // Parses and checks a 36-byte frame header (magic, header CRC, known type and codec, size limits).
 // The error message says what is wrong, without an offset (the caller adds it).
 [[nodiscard]] Result<FrameHeader> parseFrameHeader(std::span<const std::uint8_t> bytes);

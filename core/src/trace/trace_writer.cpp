@@ -1,7 +1,9 @@
 // TraceFileSink: header and metadata at creation, one flushed frame per complete chunk, then the
-// footer index and the trailer at finish(). Encoding, compression and writing run on a worker
-// thread: record() only copies the event into a batch, so the planner pays about what the
-// in-memory recorder costs (bench/bench_planner measures both against no sink).
+// footer index and the trailer at finish(). The planning thread encodes each event straight into
+// the open chunk's bytes (about 23 bytes an event, no copy of the Event); a full chunk goes to a
+// worker thread, which compresses, checksums, writes and flushes it and hands the buffer back for
+// reuse, so after the first few chunks recording allocates nothing (bench/bench_planner measures
+// the cost against no sink).
 #include <atomic>
 #include <condition_variable>
 #include <cstdio>
@@ -18,16 +20,28 @@ namespace hyposcope {
 
 using trace_detail::FooterEntry;
 
+namespace {
+
+// One chunk's encoded records on their way to the worker. `bytes.size()` is working space; the
+// records are bytes[0, used).
+struct ChunkJob {
+  std::vector<std::uint8_t> bytes;
+  std::size_t used = 0;
+  FooterEntry entry;
+};
+
+}  // namespace
+
 struct TraceFileSink::Impl {
   std::filesystem::path path;
   std::FILE* file = nullptr;
   TraceWriteOptions options;
   void* zstd = nullptr;
-  std::uint64_t offset = 0;  // bytes written so far
+  std::uint64_t offset = 0;  // bytes written so far (the worker's, once it runs)
   std::vector<FooterEntry> index;
-  // The open chunk.
-  std::vector<std::uint8_t> chunk;
-  FooterEntry current;
+  std::vector<std::uint8_t> frame;  // the worker's compression buffer, reused
+  // The open chunk, filled by record() on the planning thread.
+  ChunkJob open;
   TraceRecordState state;
   std::uint64_t recorded = 0;
   bool finished = false;
@@ -35,25 +49,28 @@ struct TraceFileSink::Impl {
   mutable std::mutex errorMutex;
   std::atomic<bool> failed{false};
   std::atomic<std::size_t> chunks{0};
-  // Hand-off to the worker: full batches of events, in order.
-  std::vector<Event> pending;
-  std::deque<std::vector<Event>> queue;
+  // Hand-off to the worker: complete chunks in order, and emptied buffers coming back.
+  std::deque<ChunkJob> queue;
+  std::vector<std::vector<std::uint8_t>> spare;
   std::mutex queueMutex;
   std::condition_variable queueReady;
   bool stopping = false;
   std::thread worker;
 
   ~Impl() {
-    if (worker.joinable()) {
-      {
-        std::lock_guard lock(queueMutex);
-        stopping = true;
-      }
-      queueReady.notify_one();
-      worker.join();
-    }
+    stopWorker();
     if (file) std::fclose(file);
     if (zstd) trace_detail::freeZstdContext(zstd);
+  }
+
+  void stopWorker() {
+    if (!worker.joinable()) return;
+    {
+      std::lock_guard lock(queueMutex);
+      stopping = true;
+    }
+    queueReady.notify_one();
+    worker.join();
   }
 
   void fail(ErrorKind kind, const std::string& what) {
@@ -62,49 +79,47 @@ struct TraceFileSink::Impl {
     failed = true;
   }
 
-  // The worker's side: encode one event into the open chunk, writing the chunk when it is full.
-  void consume(const Event& event) {
-    if (current.eventCount == 0) {
-      current.firstSeq = event.seq;
-      state = TraceRecordState{event.seq, 0};
-    }
-    encodeTraceEvent(event, state, chunk);
-    ++current.eventCount;
-    ++current.kindCounts[event.payload.index()];
-    if (current.eventCount >= options.chunkEvents || chunk.size() >= options.chunkBytes) flushChunk();
+  [[nodiscard]] std::size_t initialChunkBytes() const {
+    return std::min<std::size_t>(options.chunkBytes, std::size_t{options.chunkEvents} * 32) + 1024;
   }
 
-  void run() {
-    for (;;) {
-      std::vector<Event> batch;
-      {
-        std::unique_lock lock(queueMutex);
-        queueReady.wait(lock, [&] { return stopping || !queue.empty(); });
-        if (queue.empty()) return;  // stopping, and everything handed over is written
-        batch = std::move(queue.front());
-        queue.pop_front();
-      }
-      for (const Event& e : batch) {
-        if (failed) break;
-        consume(e);
-      }
-    }
-  }
-
+  // The planning thread's side: pass the open chunk to the worker and start the next one in a
+  // buffer the worker has finished with. One wake-up per chunk (~4096 events).
   void handOff() {
-    if (pending.empty()) return;
+    if (open.entry.eventCount == 0) return;
+    std::vector<std::uint8_t> next;
     {
       std::lock_guard lock(queueMutex);
-      queue.push_back(std::move(pending));
+      queue.push_back(std::move(open));
+      if (!spare.empty()) {
+        next = std::move(spare.back());
+        spare.pop_back();
+      }
     }
     queueReady.notify_one();
-    pending = {};
-    pending.reserve(options.chunkEvents);
+    if (next.empty()) next.resize(initialChunkBytes());
+    open = ChunkJob{std::move(next), 0, FooterEntry{}};
   }
 
-  bool write(const std::vector<std::uint8_t>& bytes) {
+  // The worker: takes every chunk queued so far, writes them in order, returns their buffers.
+  void run() {
+    std::deque<ChunkJob> batch;
+    for (;;) {
+      {
+        std::unique_lock lock(queueMutex);
+        for (auto& job : batch) spare.push_back(std::move(job.bytes));
+        batch.clear();
+        queueReady.wait(lock, [&] { return stopping || !queue.empty(); });
+        if (queue.empty()) return;  // stopping, and everything handed over is written
+        batch.swap(queue);
+      }
+      for (auto& job : batch) writeChunk(job);
+    }
+  }
+
+  bool write(std::span<const std::uint8_t> bytes, bool flush = true) {
     if (failed) return false;
-    if (std::fwrite(bytes.data(), 1, bytes.size(), file) != bytes.size() || std::fflush(file) != 0) {
+    if (std::fwrite(bytes.data(), 1, bytes.size(), file) != bytes.size() || (flush && std::fflush(file) != 0)) {
       fail(ErrorKind::Io, "write failed at offset " + std::to_string(offset));
       return false;
     }
@@ -112,20 +127,23 @@ struct TraceFileSink::Impl {
     return true;
   }
 
-  void flushChunk() {
-    if (current.eventCount == 0) return;
-    if (chunk.size() > kTraceMaxFramePayload) {
-      fail(ErrorKind::TooLarge, "a chunk of " + std::to_string(chunk.size()) + " bytes exceeds the frame limit");
+  void writeChunk(ChunkJob& job) {
+    if (failed || job.entry.eventCount == 0) return;
+    if (job.used > kTraceMaxFramePayload) {
+      fail(ErrorKind::TooLarge, "a chunk of " + std::to_string(job.used) + " bytes exceeds the frame limit");
       return;
     }
-    current.offset = offset;
-    auto frame = trace_detail::encodeFrame(TraceFrameType::Events, chunk, current.firstSeq, current.eventCount,
-                                           options.compress, options.zstdLevel, zstd);
-    if (!write(frame)) return;
-    index.push_back(current);
+    job.entry.offset = offset;
+    const std::span<const std::uint8_t> raw{job.bytes.data(), job.used};
+    const trace_detail::PackedPayload packed = trace_detail::packPayload(raw, options.compress, options.zstdLevel,
+                                                                          zstd, frame);
+    const auto header = trace_detail::encodeFrameHeader(TraceFrameType::Events, packed, raw.size(),
+                                                        job.entry.firstSeq, job.entry.eventCount);
+    // Header and payload, then one flush: the chunk reaches the kernel whole or not at all
+    // before the next one starts, so a killed process leaves every chunk written so far readable.
+    if (!write(header, false) || !write(packed.stored)) return;
+    index.push_back(job.entry);
     chunks = index.size();
-    current = FooterEntry{};
-    chunk.clear();
   }
 };
 
@@ -143,7 +161,7 @@ Result<std::unique_ptr<TraceFileSink>> TraceFileSink::create(const std::filesyst
   impl->file = std::fopen(path.string().c_str(), "wb");
   if (!impl->file) return makeError(ErrorKind::Io, "trace '" + path.string() + "': cannot create the file");
   if (options.compress) impl->zstd = trace_detail::newZstdContext();
-  impl->chunk.reserve(std::min<std::size_t>(options.chunkBytes, std::size_t{options.chunkEvents} * 40) + 1024);
+  impl->open.bytes.resize(impl->initialChunkBytes());
 
   const std::string json = metadata.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
   const std::vector<std::uint8_t> raw(json.begin(), json.end());
@@ -155,7 +173,6 @@ Result<std::unique_ptr<TraceFileSink>> TraceFileSink::create(const std::filesyst
                                              options.zstdLevel, impl->zstd))) {
     return *impl->error;
   }
-  impl->pending.reserve(options.chunkEvents);
   Impl* self = impl.get();
   impl->worker = std::thread([self] { self->run(); });
   return std::unique_ptr<TraceFileSink>(new TraceFileSink(std::move(impl)));
@@ -164,26 +181,25 @@ Result<std::unique_ptr<TraceFileSink>> TraceFileSink::create(const std::filesyst
 void TraceFileSink::record(const Event& event) {
   Impl& m = *impl_;
   if (m.finished || m.failed) return;
-  m.pending.push_back(event);
+  FooterEntry& entry = m.open.entry;
+  if (entry.eventCount == 0) {
+    entry.firstSeq = event.seq;
+    m.state = TraceRecordState{event.seq, 0};
+  }
+  m.open.used = encodeTraceEventAt(event, m.state, m.open.bytes, m.open.used);
+  ++entry.eventCount;
+  ++entry.kindCounts[event.payload.index()];
   ++m.recorded;
-  // A full chunk's worth goes to the worker, which writes and flushes it.
-  if (m.pending.size() >= m.options.chunkEvents) m.handOff();
+  // A complete chunk goes to the worker, which writes and flushes it.
+  if (entry.eventCount >= m.options.chunkEvents || m.open.used >= m.options.chunkBytes) m.handOff();
 }
 
 void TraceFileSink::finish() {
   Impl& m = *impl_;
   if (m.finished) return;
   m.finished = true;
-  m.handOff();
-  if (m.worker.joinable()) {
-    {
-      std::lock_guard lock(m.queueMutex);
-      m.stopping = true;
-    }
-    m.queueReady.notify_one();
-    m.worker.join();
-  }
-  m.flushChunk();
+  m.handOff();  // the last, partial chunk
+  m.stopWorker();
   const std::uint64_t footerOffset = m.offset;
   auto footer = trace_detail::encodeFooter(m.index);
   if (footer.size() > kTraceMaxFramePayload) m.fail(ErrorKind::TooLarge, "footer exceeds the frame limit");
