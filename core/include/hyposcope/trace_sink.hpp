@@ -3,7 +3,6 @@
 // measurable (bench/bench_planner measures it).
 #pragma once
 
-#include <mutex>
 #include <vector>
 
 #include "hyposcope/events.hpp"
@@ -19,16 +18,24 @@ class TraceSink {
   virtual void finish() {}
 };
 
-// Keeps every event in memory.
+// Keeps every event in memory. A search emits ~100 000 events per 30 ms, 88 bytes each, so what
+// recording costs is mostly the memory it touches: the first write to each fresh 4 KiB page is a
+// page fault (about 12 us on this project's VMs, which made recording in a fresh process cost more
+// than the search). So the store reserves a large capacity up front (untouched pages cost nothing)
+// and asks the kernel to back it with 2 MiB pages where it can, and it grows itself the same way.
 class RecordingSink final : public TraceSink {
  public:
-  RecordingSink() { events_.reserve(1u << 16); }
-  void record(const Event& event) override { events_.push_back(event); }
+  RecordingSink();
+  void record(const Event& event) override {
+    if (events_.size() == events_.capacity()) grow();
+    events_.push_back(event);
+  }
   [[nodiscard]] const std::vector<Event>& events() const { return events_; }
   std::vector<Event> take() { return std::move(events_); }
   void clear() { events_.clear(); }
 
  private:
+  void grow();
   std::vector<Event> events_;
 };
 
