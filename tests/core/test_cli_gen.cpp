@@ -10,6 +10,7 @@
 #include <fstream>
 #include <string>
 
+#include "cli_runner.hpp"
 #include "hyposcope/generator.hpp"
 #include "hyposcope/problem.hpp"
 
@@ -17,23 +18,9 @@ namespace {
 
 namespace fs = std::filesystem;
 
-struct CliRun {
-  int code = -1;
-  std::string out;  // stdout and stderr together
-};
+using hyposcope::testing::CliRun;
 
-CliRun run(const std::string& args) {
-  CliRun r;
-  const std::string cmd = std::string("\"") + HYPOSCOPE_CLI + "\" " + args + " 2>&1";
-  FILE* p = popen(cmd.c_str(), "r");
-  if (p == nullptr) return r;
-  char buf[4096];
-  std::size_t n = 0;
-  while ((n = fread(buf, 1, sizeof buf, p)) > 0) r.out.append(buf, n);
-  const int status = pclose(p);
-  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
-}
+CliRun run(const std::string& args) { return hyposcope::testing::runCli(args); }
 
 class CliGen : public ::testing::Test {
  protected:

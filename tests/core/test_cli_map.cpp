@@ -12,6 +12,8 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "cli_runner.hpp"
+
 namespace {
 
 namespace fs = std::filesystem;
@@ -22,29 +24,13 @@ struct Run {
 };
 
 Run run(const std::string& args) {
-  Run r;
-  const std::string cmd = std::string("\"") + HYPOSCOPE_CLI + "\" " + args + " 2>&1";
-  FILE* p = popen(cmd.c_str(), "r");
-  if (p == nullptr) return r;
-  char buf[4096];
-  std::size_t n = 0;
-  while ((n = fread(buf, 1, sizeof buf, p)) > 0) r.out.append(buf, n);
-  const int status = pclose(p);
-  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
+  const auto r = hyposcope::testing::runCli(args);
+  return {r.code, r.out};
 }
 
 Run runStdout(const std::string& args) {
-  Run r;
-  const std::string cmd = std::string("\"") + HYPOSCOPE_CLI + "\" " + args + " 2>/dev/null";
-  FILE* p = popen(cmd.c_str(), "r");
-  if (p == nullptr) return r;
-  char buf[4096];
-  std::size_t n = 0;
-  while ((n = fread(buf, 1, sizeof buf, p)) > 0) r.out.append(buf, n);
-  const int status = pclose(p);
-  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
+  const auto r = hyposcope::testing::runCli(args, "2>/dev/null");
+  return {r.code, r.out};
 }
 
 class CliMap : public ::testing::Test {

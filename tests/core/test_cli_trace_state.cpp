@@ -9,6 +9,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "cli_runner.hpp"
 #include "hyposcope/replay.hpp"
 #include "hyposcope/trace.hpp"
 
@@ -17,22 +18,10 @@ namespace {
 
 using nlohmann::json;
 
-struct CliRun {
-  int code = -1;
-  std::string out;
-};
+using testing::CliRun;
 
 CliRun cli(const std::string& args, bool withStderr = false) {
-  const std::string cmd = std::string(HYPOSCOPE_CLI) + " " + args + (withStderr ? " 2>&1" : " 2>/dev/null");
-  CliRun r;
-  FILE* p = ::popen(cmd.c_str(), "r");
-  if (!p) return r;
-  char buf[4096];
-  std::size_t n = 0;
-  while ((n = std::fread(buf, 1, sizeof buf, p)) > 0) r.out.append(buf, n);
-  const int status = ::pclose(p);
-  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
+  return testing::runCli(args, withStderr ? "2>&1" : "2>/dev/null");
 }
 
 class TraceStateCli : public ::testing::Test {

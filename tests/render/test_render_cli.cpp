@@ -9,6 +9,7 @@
 #include <fstream>
 #include <string>
 
+#include "cli_runner.hpp"
 #include "hyposcope/png_codec.hpp"
 #include "hyposcope/replay.hpp"
 #include "hyposcope/trace_scene.hpp"
@@ -16,23 +17,9 @@
 namespace hyposcope {
 namespace {
 
-struct CliRun {
-  int code = -1;
-  std::string out;
-};
+using testing::CliRun;
 
-CliRun cli(const std::string& args, const std::string& env = {}) {
-  const std::string cmd = env + (env.empty() ? "" : " ") + std::string(HYPOSCOPE_CLI) + " " + args + " 2>&1";
-  CliRun r;
-  FILE* p = ::popen(cmd.c_str(), "r");
-  if (!p) return r;
-  char buf[4096];
-  std::size_t n = 0;
-  while ((n = std::fread(buf, 1, sizeof buf, p)) > 0) r.out.append(buf, n);
-  const int status = ::pclose(p);
-  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
-}
+CliRun cli(const std::string& args, const std::string& env = {}) { return testing::runCli(args, "2>&1", env); }
 
 class RenderCli : public ::testing::Test {
  protected:
