@@ -2,10 +2,12 @@
 #include "hyposcope/scene.hpp"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <cstdio>
 #include <limits>
 #include <stdexcept>
+#include <utility>
 
 namespace hyposcope {
 
@@ -104,10 +106,43 @@ RgbaImage colorizeCostMap(const CostMap& map, const ColorMap& colorMap, float op
 
 // ---- Polylines --------------------------------------------------------------------------------
 
+namespace {
+// Content ids for PolylineLayer: unique per mutation in this process, 0 reserved for "empty".
+std::uint64_t nextContentId() {
+  static std::atomic<std::uint64_t> counter{0};
+  return counter.fetch_add(1, std::memory_order_relaxed) + 1;
+}
+}  // namespace
+
+PolylineLayer::PolylineLayer(PolylineLayer&& other) noexcept
+    : style(std::move(other.style)),
+      points_(std::move(other.points_)),
+      starts_(std::move(other.starts_)),
+      colors_(std::move(other.colors_)),
+      contentId_(std::exchange(other.contentId_, 0)) {
+  other.points_.clear();
+  other.starts_.clear();
+  other.colors_.clear();
+}
+
+PolylineLayer& PolylineLayer::operator=(PolylineLayer&& other) noexcept {
+  if (this == &other) return *this;
+  style = std::move(other.style);
+  points_ = std::move(other.points_);
+  starts_ = std::move(other.starts_);
+  colors_ = std::move(other.colors_);
+  contentId_ = std::exchange(other.contentId_, 0);
+  other.points_.clear();
+  other.starts_.clear();
+  other.colors_.clear();
+  return *this;
+}
+
 void PolylineLayer::addPolyline(std::span<const Point2> points) {
   if (points_.size() + points.size() > std::numeric_limits<std::uint32_t>::max()) {
     throw std::length_error("PolylineLayer: more than 2^32 points");
   }
+  contentId_ = nextContentId();
   starts_.push_back(static_cast<std::uint32_t>(points_.size()));
   points_.insert(points_.end(), points.begin(), points.end());
   if (!colors_.empty()) colors_.push_back(style.color);
@@ -284,7 +319,7 @@ std::vector<PanelLayout> layoutPanels(const Scene& scene, int width, int height)
   return out;
 }
 
-ScaleBarLayout scaleBarLayout(const PanelLayout& panel) {
+ScaleBarLayout scaleBarLayout(const PanelLayout& panel, float textPx) {
   ScaleBarLayout s;
   const double targetM = panel.viewport.width / 5.0 / panel.transform.scale;
   const double decade = std::pow(10.0, std::floor(std::log10(std::max(targetM, 1e-9))));
@@ -299,6 +334,15 @@ ScaleBarLayout scaleBarLayout(const PanelLayout& panel) {
   if (len >= 1000.0) std::snprintf(buf, sizeof buf, "%g km", len / 1000.0);
   else std::snprintf(buf, sizeof buf, "%g m", len);
   s.label = buf;
+  const double textH = textHeightPx(textPx);
+  s.labelTopLeft = {s.from[0], s.from[1] - 6 - textH};
+  // Padding of 4 px around the label, the bar (2 px thick) and its 4 px end ticks.
+  constexpr double kPad = 4.0;
+  const double x0 = s.from[0] - kPad;
+  const double x1 = std::max(s.to[0], s.from[0] + textWidthPx(s.label, textPx)) + kPad;
+  const double y0 = s.labelTopLeft[1] - kPad;
+  const double y1 = s.from[1] + 1.0 + kPad;
+  s.box = {x0, y0, x1 - x0, y1 - y0};
   return s;
 }
 

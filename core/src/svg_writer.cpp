@@ -235,13 +235,16 @@ Result<void> writeLayer(SvgOut& o, const Layer& layer, std::size_t panel, std::s
 }
 
 void writeScaleBar(SvgOut& o, const PanelLayout& pl, float textPx) {
-  const ScaleBarLayout sb = scaleBarLayout(pl);
-  o << "<g class=\"scalebar\">\n<path d=\"M ";
+  const ScaleBarLayout sb = scaleBarLayout(pl, textPx);
+  o << "<g class=\"scalebar\">\n<rect class=\"scalebar-box\" x=\"" << sb.box.x << "\" y=\"" << sb.box.y << "\" width=\""
+    << sb.box.width << "\" height=\"" << sb.box.height << "\"";
+  paint(o, "fill", kScaleBarBoxColor);
+  o << "/>\n<path d=\"M ";
   o.pt({sb.from[0], sb.from[1] - 4}) << " L ";
   o.pt(sb.from) << " L ";
   o.pt(sb.to) << " L ";
   o.pt({sb.to[0], sb.to[1] - 4}) << "\" fill=\"none\" stroke=\"#000000\" stroke-width=\"2\"/>\n";
-  writeText(o, {sb.from[0], sb.from[1] - 6 - textHeightPx(textPx)}, sb.label, textPx, {0, 0, 0, 255}, "scalebar-label");
+  writeText(o, sb.labelTopLeft, sb.label, textPx, {0, 0, 0, 255}, "scalebar-label");
   o << "</g>\n";
 }
 

@@ -29,6 +29,35 @@ TEST(Scene, PolylineLayerStoresPolylinesFlat) {
   EXPECT_THROW((void)l.polyline(3), std::out_of_range);
 }
 
+TEST(Scene, PolylineLayerContentIdNamesItsContent) {
+  PolylineLayer a;
+  EXPECT_EQ(a.contentId(), 0u) << "empty";
+  a.addSegment({0, 0}, {1, 0});
+  const std::uint64_t first = a.contentId();
+  EXPECT_NE(first, 0u);
+  a.style.widthPx = 3.0f;  // style is not content
+  EXPECT_EQ(a.contentId(), first);
+  a.addSegment({1, 0}, {2, 0});
+  EXPECT_NE(a.contentId(), first) << "every addition is new content";
+  a.addPolyline(std::vector<Point2>{{0, 0}, {0, 1}}, Rgba{1, 2, 3, 255});
+  const PolylineLayer copy = a;
+  EXPECT_EQ(copy.contentId(), a.contentId()) << "a copy holds the same content";
+  PolylineLayer b;
+  b.addSegment({0, 0}, {1, 0});  // the same points as a's first state, a different layer
+  EXPECT_NE(b.contentId(), first);
+  EXPECT_NE(b.contentId(), a.contentId());
+  PolylineLayer moved = std::move(a);
+  EXPECT_EQ(moved.contentId(), copy.contentId());
+  EXPECT_EQ(a.contentId(), 0u);  // NOLINT(bugprone-use-after-move): the moved-from state is specified
+  EXPECT_EQ(a.polylineCount(), 0u);  // NOLINT(bugprone-use-after-move)
+  EXPECT_EQ(a.points().size(), 0u);  // NOLINT(bugprone-use-after-move)
+  b = std::move(moved);
+  EXPECT_EQ(b.contentId(), copy.contentId());
+  EXPECT_EQ(b.polylineCount(), 3u);
+  EXPECT_TRUE(b.hasPerPolylineColors());
+  EXPECT_EQ(moved.contentId(), 0u);  // NOLINT(bugprone-use-after-move)
+}
+
 TEST(Scene, PrimitiveCountsPerLayerKind) {
   PolylineLayer pl;
   for (int i = 0; i < 7; ++i) pl.addSegment({0, 0}, {1.0 * i, 1});
@@ -207,6 +236,37 @@ TEST(Scene, ScaleBarPicksOneTwoFiveLengths) {
   EXPECT_EQ(sb.label, "2 km");
   pl.transform.scale = 300.0;  // a fifth = 0.333 m -> 0.2 m
   EXPECT_EQ(scaleBarLayout(pl).label, "0.2 m");
+}
+
+TEST(Scene, ScaleBarBoxHoldsTheBarAndItsLabelInsideTheViewport) {
+  PanelLayout pl;
+  pl.viewport = {20, 30, 400, 300};
+  pl.transform.scale = 10.0;
+  for (float textPx : {8.0f, 12.0f, 24.0f}) {
+    const ScaleBarLayout sb = scaleBarLayout(pl, textPx);
+    const PixelRect& b = sb.box;
+    // The bar (2 px thick) and its 4 px end ticks.
+    EXPECT_TRUE(b.contains(sb.from[0] - 1, sb.from[1] + 1)) << textPx;
+    EXPECT_TRUE(b.contains(sb.to[0] + 1, sb.to[1] + 1)) << textPx;
+    EXPECT_TRUE(b.contains(sb.from[0], sb.from[1] - 5)) << textPx;
+    // The label's text box.
+    const double w = textWidthPx(sb.label, textPx), h = textHeightPx(textPx);
+    EXPECT_DOUBLE_EQ(sb.labelTopLeft[1] + h + 6, sb.from[1]) << "label 6 px above the bar";
+    EXPECT_TRUE(b.contains(sb.labelTopLeft[0], sb.labelTopLeft[1])) << textPx;
+    EXPECT_TRUE(b.contains(sb.labelTopLeft[0] + w, sb.labelTopLeft[1] + h)) << textPx;
+    // Inside the map area, bottom-left.
+    EXPECT_TRUE(pl.viewport.contains(b.x, b.y) && pl.viewport.contains(b.x + b.width, b.y + b.height)) << textPx;
+    EXPECT_LT(b.width, pl.viewport.width / 2);
+  }
+  // A label wider than the bar widens the box.
+  pl.viewport = {0, 0, 60, 60};
+  pl.transform.scale = 1000.0;  // a fifth of 60 px = 12 mm -> "0.01 m", wider than its 10 px bar
+  const ScaleBarLayout sb = scaleBarLayout(pl, 12.0f);
+  EXPECT_GT(textWidthPx(sb.label, 12.0f), sb.to[0] - sb.from[0]);
+  EXPECT_TRUE(sb.box.contains(sb.labelTopLeft[0] + textWidthPx(sb.label, 12.0f), sb.labelTopLeft[1]));
+  EXPECT_EQ(kScaleBarBoxColor.r, 255);
+  EXPECT_GT(kScaleBarBoxColor.a, 127);
+  EXPECT_LT(kScaleBarBoxColor.a, 255);
 }
 
 TEST(Scene, LegendSitsInsideTheLastPanel) {

@@ -306,6 +306,31 @@ TEST(SvgWriter, MapImageIsAnEmbeddedPngPlacedOnTheMap) {
   EXPECT_NEAR(a * 20, 10 * layout[0].transform.scale, 1e-2);  // 20 image px = 10 m
 }
 
+TEST(SvgWriter, ScaleBarHasAWhiteBackingBoxUnderTheBarAndLabel) {
+  const Scene scene = testScene();
+  auto svg = writeSvg(scene, {400, 400, true});
+  ASSERT_TRUE(svg.ok());
+  const auto root = XmlParser(*svg).parseDocument();
+  const XmlNode* bar = nullptr;
+  for (const XmlNode* g : all(*root, "g"))
+    if (g->attrs.count("class") && g->attrs.at("class") == "scalebar") bar = g;
+  ASSERT_NE(bar, nullptr);
+  ASSERT_GE(bar->children.size(), 3u);
+  // Box first (underneath), then the bar's path, then the label.
+  const XmlNode& box = *bar->children[0];
+  EXPECT_EQ(box.name, "rect");
+  EXPECT_EQ(box.attrs.at("class"), "scalebar-box");
+  EXPECT_EQ(box.attrs.at("fill"), "#ffffff");
+  EXPECT_NEAR(std::stod(box.attrs.at("fill-opacity")), kScaleBarBoxColor.a / 255.0, 1e-3);
+  EXPECT_EQ(bar->children[1]->name, "path");
+  EXPECT_EQ(bar->children.back()->name, "text");
+  const ScaleBarLayout sb = scaleBarLayout(layoutPanels(scene, 400, 400)[0], scene.layout.textPx);
+  EXPECT_NEAR(std::stod(box.attrs.at("x")), sb.box.x, 1e-3);
+  EXPECT_NEAR(std::stod(box.attrs.at("y")), sb.box.y, 1e-3);
+  EXPECT_NEAR(std::stod(box.attrs.at("width")), sb.box.width, 1e-3);
+  EXPECT_NEAR(std::stod(box.attrs.at("height")), sb.box.height, 1e-3);
+}
+
 TEST(SvgWriter, RefusesBadSizes) {
   EXPECT_EQ(writeSvg(testScene(), {0, 100, true}).error().kind, ErrorKind::Invalid);
   EXPECT_EQ(writeSvg(testScene(), {100000, 100, true}).error().kind, ErrorKind::TooLarge);

@@ -110,6 +110,13 @@ class PolylineLayer {
  public:
   LineStyle style;
 
+  PolylineLayer() = default;
+  PolylineLayer(const PolylineLayer&) = default;
+  PolylineLayer& operator=(const PolylineLayer&) = default;
+  // A moved-from layer is left empty (content id 0), so its id never names content it lost.
+  PolylineLayer(PolylineLayer&& other) noexcept;
+  PolylineLayer& operator=(PolylineLayer&& other) noexcept;
+
   void addPolyline(std::span<const Point2> points);
   void addPolyline(std::span<const Point2> points, Rgba color);  // overrides style.color
   void addSegment(Point2 a, Point2 b) { addPolyline(std::array<Point2, 2>{a, b}); }
@@ -120,11 +127,19 @@ class PolylineLayer {
   [[nodiscard]] Rgba color(std::size_t i) const { return colors_.empty() ? style.color : colors_[i]; }
   [[nodiscard]] std::size_t segmentCount() const;
   [[nodiscard]] const std::vector<Point2>& points() const { return points_; }
+  [[nodiscard]] bool hasPerPolylineColors() const { return !colors_.empty(); }
+
+  // Names the geometry and per-polyline colours (not `style`): two layers with the same id hold
+  // the same content. Every add* call gives the layer a new id from a process-wide counter (never
+  // reused); a copy keeps its original's id; an empty layer has id 0. A renderer may key cached
+  // GPU buffers on it, so a scene rebuilt each frame from the same layers costs no re-upload.
+  [[nodiscard]] std::uint64_t contentId() const { return contentId_; }
 
  private:
   std::vector<Point2> points_;
   std::vector<std::uint32_t> starts_;  // first point of each polyline in points_
   std::vector<Rgba> colors_;           // empty, or one per polyline
+  std::uint64_t contentId_ = 0;
 };
 
 enum class MarkerShape : std::uint8_t { Circle, Square, Cross, Diamond };
@@ -272,9 +287,12 @@ struct ScaleBarLayout {
   double lengthM = 0.0;  // a 1-2-5 number of metres
   std::array<double, 2> from{}, to{};  // pixel end points of the bar
   std::string label;     // "5 m", "200 m", "0.5 m", "2 km"
+  std::array<double, 2> labelTopLeft{};  // of the label's text box, above the bar's left end
+  PixelRect box;  // backing box around bar, end ticks and label: keeps them legible on dark maps
 };
-// Bottom-left of the viewport, about a fifth of its width.
-[[nodiscard]] ScaleBarLayout scaleBarLayout(const PanelLayout& panel);
+inline constexpr Rgba kScaleBarBoxColor{255, 255, 255, 220};  // white, semi-opaque
+// Bottom-left of the viewport, about a fifth of its width; textPx sizes the label (and the box).
+[[nodiscard]] ScaleBarLayout scaleBarLayout(const PanelLayout& panel, float textPx = 12.0f);
 
 // Built-in 5x7 font metrics (the GL font; the SVG writer uses the same boxes for placement).
 [[nodiscard]] int textScale(float sizePx);  // integer magnification of the 6x8 glyph cell
