@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cstdlib>
+#include <numbers>
 
 #include "hyposcope/render/offscreen.hpp"
 #include "render/render_scenes.hpp"
@@ -215,6 +216,190 @@ TEST_F(RendererTest, TwoRenderersCoexist) {
   EXPECT_EQ(a->pixels, b->pixels);
   other = OffscreenRenderer::create();  // destroying one keeps the other working
   EXPECT_TRUE(renderer_->render(s, 96, 96).ok());
+}
+
+// An all-lethal (black) map with the scale bar on: the bar and its label sit on the white backing
+// box, so they stay visible where the map is black.
+TEST_F(RendererTest, ScaleBarStaysVisibleOverALethalMap) {
+  auto m = CostMap::create(40, 40, 0.25, {0, 0, 0}).value();
+  for (int y = 0; y < 40; ++y)
+    for (int x = 0; x < 40; ++x) m.setCellCost(x, y, kLethalCost);
+  Scene s;
+  Panel p;
+  p.region = m.worldBounds();
+  p.layers.push_back({"maps", true, ImageLayer{std::make_shared<const CostMap>(std::move(m)), ColorMap::grey(), 1.0f}});
+  s.panels.push_back(p);
+  const RgbaImage img = render(s, 256, 256);
+  const ScaleBarLayout sb = scaleBarLayout(layoutPanels(s, 256, 256)[0], s.layout.textPx);
+  ASSERT_GT(sb.to[0] - sb.from[0], 20.0);
+  const double midX = (sb.from[0] + sb.to[0]) / 2;
+  // The bar: black, 2 px thick.
+  for (double x : {sb.from[0] + 6, midX, sb.to[0] - 6}) {
+    EXPECT_TRUE(near(pixel(img, x, sb.from[1]), {0, 0, 0, 255}, 40)) << "bar at x " << x;
+  }
+  // Around it, inside the box: the box's white over black, light enough to read the bar on.
+  const Rgba box{kScaleBarBoxColor.a, kScaleBarBoxColor.a, kScaleBarBoxColor.a, 255};
+  EXPECT_TRUE(near(pixel(img, midX, sb.from[1] - 3.5), box, 6)) << "between bar and label";
+  EXPECT_TRUE(near(pixel(img, midX, sb.from[1] + 2.5), box, 6)) << "below the bar";
+  EXPECT_TRUE(near(pixel(img, sb.box.x + 1.5, sb.from[1] - 2), box, 6)) << "left of the end tick";
+  // The label: dark glyph pixels and light background pixels inside its text box.
+  int dark = 0, light = 0;
+  const double w = textWidthPx(sb.label, s.layout.textPx), h = textHeightPx(s.layout.textPx);
+  for (int y = static_cast<int>(sb.labelTopLeft[1]); y < static_cast<int>(sb.labelTopLeft[1] + h); ++y)
+    for (int x = static_cast<int>(sb.labelTopLeft[0]); x < static_cast<int>(sb.labelTopLeft[0] + w); ++x) {
+      const int g = pixel(img, x, y).g;
+      dark += g < 60;
+      light += g > 180;
+    }
+  EXPECT_GT(dark, 10) << sb.label;
+  EXPECT_GT(light, 40) << sb.label;
+  // Outside the box the map stays black, and without a scale bar the same pixels are black too.
+  EXPECT_TRUE(near(pixel(img, sb.box.x + sb.box.width + 3, sb.from[1] - 3.5), {0, 0, 0, 255}, 4));
+  s.panels[0].scaleBar = false;
+  const RgbaImage bare = render(s, 256, 256);
+  EXPECT_TRUE(near(pixel(bare, midX, sb.from[1] - 3.5), {0, 0, 0, 255}, 4));
+}
+
+TEST_F(RendererTest, LineBuffersAreBuiltOncePerLayerContentAndSurviveViewChanges) {
+  const BasicWorld w = basicWorld();
+  Scene s = basicScene(w);  // two polyline layers: expansions and solution
+  ASSERT_TRUE(renderer_->render(s, 128, 128).ok());
+  EXPECT_EQ(renderer_->lastStats().lineBuffersBuilt, 2u);
+  EXPECT_EQ(renderer_->lastStats().lineBuffersReused, 0u);
+  EXPECT_GT(renderer_->lastStats().buildMs, 0.0);
+  ASSERT_TRUE(renderer_->render(s, 128, 128).ok());
+  EXPECT_EQ(renderer_->lastStats().lineBuffersBuilt, 0u);
+  EXPECT_EQ(renderer_->lastStats().lineBuffersReused, 2u);
+  // A copy of the scene, another size and another region: the same buffers, and the pixels follow
+  // the new transform (the solution is green where the zoomed view puts it).
+  Scene zoomed = s;
+  zoomed.panels[0].region = Bounds2{2, 3, 6, 5};
+  const RgbaImage img = render(zoomed, 200, 100);
+  EXPECT_EQ(renderer_->lastStats().lineBuffersBuilt, 0u);
+  EXPECT_EQ(renderer_->lastStats().lineBuffersReused, 2u);
+  const ViewTransform t = layoutPanels(zoomed, 200, 100)[0].transform;
+  const Point2 onPath{w.solution[1].x + 0.5 * (w.solution[2].x - w.solution[1].x),
+                      w.solution[1].y + 0.5 * (w.solution[2].y - w.solution[1].y)};
+  const auto px = t.toPixel(onPath);
+  EXPECT_TRUE(near(pixel(img, px[0], px[1]), Palette::paper().solution, 12));
+  // New content in one layer: that layer alone is rebuilt.
+  std::get<PolylineLayer>(zoomed.panels[0].findLayer("expansions")->content).addSegment({2, 4}, {3, 4});
+  ASSERT_TRUE(renderer_->render(zoomed, 200, 100).ok());
+  EXPECT_EQ(renderer_->lastStats().lineBuffersBuilt, 1u);
+  EXPECT_EQ(renderer_->lastStats().lineBuffersReused, 1u);
+  // Two panels showing copies of one layer share its buffer. (The old expansions' buffer went
+  // with the last frame, which did not draw it: buffers live while frames use them.)
+  Scene two = s;
+  two.panels.push_back(two.panels[0]);
+  ASSERT_TRUE(renderer_->render(two, 256, 128).ok());
+  EXPECT_EQ(renderer_->lastStats().lineBuffersBuilt, 1u);
+  EXPECT_EQ(renderer_->lastStats().lineBuffersReused, 3u);
+}
+
+// A style change is not new content, but must show: colour and width come from the style at draw
+// time, not from the cached buffer.
+TEST_F(RendererTest, CachedLayersFollowStyleChanges) {
+  Scene s;
+  Panel p;
+  p.region = Bounds2{0, 0, 10, 10};
+  p.scaleBar = false;
+  PolylineLayer l;
+  l.style = {{255, 0, 0, 255}, 2.0f, std::nullopt};
+  l.addSegment({1, 5}, {9, 5});
+  p.layers.push_back({"line", true, l});
+  s.panels.push_back(p);
+  s.layout.marginPx = 0;
+  RgbaImage img = render(s, 100, 100);  // 10 px/m: the line runs along y = 50 px
+  EXPECT_TRUE(near(pixel(img, 50, 49.5), {255, 0, 0, 255}, 4));
+  EXPECT_TRUE(near(pixel(img, 50, 46.5), {255, 255, 255, 255}, 4));
+  auto& line = std::get<PolylineLayer>(s.panels[0].findLayer("line")->content);
+  line.style.color = {0, 0, 255, 255};
+  line.style.widthPx = 8.0f;
+  img = render(s, 100, 100);
+  EXPECT_EQ(renderer_->lastStats().lineBuffersReused, 1u);
+  EXPECT_TRUE(near(pixel(img, 50, 49.5), {0, 0, 255, 255}, 4));
+  EXPECT_TRUE(near(pixel(img, 50, 46.5), {0, 0, 255, 255}, 4)) << "8 px wide now";
+}
+
+// Pixels darkened by one opaque black segment of length L and width w with square caps: the
+// exact pixel coverage adds up to the rectangle's area (L + w) w at any angle and sub-pixel
+// offset, and nothing of the antialiased edge is cut off by the primitive the segment is
+// rasterised with. (A plain 1-px box filter misses by up to 8 % at 45 degrees.)
+double inkOfSegment(OffscreenRenderer& r, double angleDeg, float widthPx, double lengthPx, double offset) {
+  Scene s;
+  Panel p;
+  p.region = Bounds2{0, 0, 100, 100};
+  p.scaleBar = false;
+  PolylineLayer l;
+  l.style = {{0, 0, 0, 255}, widthPx, std::nullopt};
+  const double a = angleDeg * std::numbers::pi / 180, h = lengthPx / 2;
+  const Point2 c{50 + offset, 50 + 0.4 * offset};
+  l.addSegment({c.x - h * std::cos(a), c.y - h * std::sin(a)}, {c.x + h * std::cos(a), c.y + h * std::sin(a)});
+  p.layers.push_back({"line", true, l});
+  s.panels.push_back(p);
+  s.layout.marginPx = 0;
+  auto img = r.render(s, 100, 100);  // 1 px per metre
+  if (!img) return -1.0;
+  double ink = 0.0;
+  for (int y = 2; y < 98; ++y)  // away from the 1-px panel frame
+    for (int x = 2; x < 98; ++x) ink += (255.0 - pixel(*img, x, y).r) / 255.0;
+  return ink;
+}
+
+TEST(LineTechniques, CoverageAddsUpToTheSegmentsAreaAtEveryAngle) {
+  struct Setup {
+    LineTechnique tech;
+    int samples;
+  };
+  // MSAA changes nothing for lines (their footprint's edges have zero coverage), but runs the
+  // wide lines through the multisample rasteriser, which draws them as rectangles.
+  for (const Setup& setup : {Setup{LineTechnique::WideLines, 0}, Setup{LineTechnique::Quads, 0},
+                             Setup{LineTechnique::WideLines, 4}}) {
+    const LineTechnique tech = setup.tech;
+    OffscreenOptions o;
+    o.renderer.lines = tech;
+    o.samples = setup.samples;
+    auto r = OffscreenRenderer::create(o);
+    if (!r) GTEST_SKIP() << "EGL/OpenGL unavailable: " << r.error().describe();
+    if (tech == LineTechnique::WideLines && r->glInfo().maxLineWidth < 2.8285f * 4.0f + 2.001f) {
+      std::printf("[ info ] wide lines of %g px unsupported here; quads only\n", 2.8285 * 4.0 + 2.001);
+      continue;
+    }
+    for (float width : {1.0f, 2.5f, 8.0f}) {
+      for (double angle : {0.0, 7.0, 22.5, 30.0, 45.0, 60.0, 89.0, 135.0, 200.0}) {
+        for (double offset : {0.0, 0.3, 0.5, 0.75}) {
+          const double ink = inkOfSegment(*r, angle, width, 40.0, offset);
+          const double area = (40.0 + width) * width;
+          EXPECT_NEAR(ink, area, 0.01 * area) << (tech == LineTechnique::Quads ? "quads" : "wide lines") << ", "
+                                              << r->samples() << " samples, width " << width << ", angle " << angle
+                                              << ", offset " << offset;
+        }
+      }
+    }
+  }
+}
+
+TEST(LineTechniques, WideLinesAndQuadsDrawTheSamePixels) {
+  OffscreenOptions lines, quads;
+  lines.renderer.lines = LineTechnique::WideLines;
+  quads.renderer.lines = LineTechnique::Quads;
+  auto a = OffscreenRenderer::create(lines);
+  auto b = OffscreenRenderer::create(quads);
+  if (!a || !b) GTEST_SKIP() << "EGL/OpenGL unavailable";
+  if (a->glInfo().maxLineWidth < 20.0f) GTEST_SKIP() << "no wide GL lines here";
+  for (const Scene& s : {testing::basicScene(testing::basicWorld()), testing::figureScene()}) {
+    auto ia = a->render(s, 320, 320);
+    auto ib = b->render(s, 320, 320);
+    ASSERT_TRUE(ia.ok() && ib.ok());
+    std::size_t differing = 0;
+    int maxDiff = 0;
+    for (std::size_t i = 0; i < ia->pixels.size(); ++i) {
+      const int d = std::abs(ia->pixels[i] - ib->pixels[i]);
+      maxDiff = std::max(maxDiff, d);
+      differing += d > 8;
+    }
+    EXPECT_LE(differing, ia->pixels.size() / 2000) << "max channel difference " << maxDiff;
+  }
 }
 
 }  // namespace

@@ -9,51 +9,76 @@
 namespace hyposcope::render {
 
 void appendSegment(std::array<double, 2> a, std::array<double, 2> b, float widthPx, Rgba color,
-                   std::vector<SegmentInstance>& out) {
-  out.push_back({static_cast<float>(a[0]), static_cast<float>(a[1]), static_cast<float>(b[0]),
-                 static_cast<float>(b[1]), 0.0f, std::max(widthPx, 1.0f) / 2.0f, rgba8(color)});
+                   std::vector<SegmentRecord>& out) {
+  out.push_back({static_cast<float>(a[0]), static_cast<float>(a[1]), static_cast<float>(b[0]), static_cast<float>(b[1]),
+                 0.0f, kCapStart + kCapEnd, std::max(widthPx, 1.0f) / 2.0f, rgba8(color)});
 }
 
-void appendPolylines(const PolylineLayer& layer, const ViewTransform& t, std::vector<SegmentInstance>& out) {
-  out.reserve(out.size() + layer.points().size());
+Point2 recordOrigin(const PolylineLayer& layer) {
+  const auto& pts = layer.points();
+  if (pts.empty()) return {};
+  double x0 = pts[0].x, x1 = x0, y0 = pts[0].y, y1 = y0;
+  for (const Point2& p : pts) {
+    x0 = std::min(x0, p.x), x1 = std::max(x1, p.x);
+    y0 = std::min(y0, p.y), y1 = std::max(y1, p.y);
+  }
+  return {(x0 + x1) / 2, (y0 + y1) / 2};
+}
+
+std::size_t writePolylineRecords(const PolylineLayer& layer, Point2 origin, SegmentRecord* out) {
+  constexpr double kSharpTurnCos = 0.9;  // about 25 degrees
   const float hw = std::max(layer.style.widthPx, 1.0f) / 2.0f;
-  for (std::size_t i = 0; i < layer.polylineCount(); ++i) {
+  SegmentRecord* o = out;
+  const std::size_t polylines = layer.polylineCount();
+  for (std::size_t i = 0; i < polylines; ++i) {
     const auto pts = layer.polyline(i);
-    if (pts.size() < 2) continue;
+    const std::size_t n = pts.size();
+    if (n < 2) continue;
     const Rgba8 col = rgba8(layer.color(i));
+    const Point2* p = pts.data();
+    SegmentRecord* first = o;
     double dist = 0.0;
-    auto prev = t.toPixel(pts[0]);
-    for (std::size_t k = 1; k < pts.size(); ++k) {
-      const auto cur = t.toPixel(pts[k]);
-      out.push_back({static_cast<float>(prev[0]), static_cast<float>(prev[1]), static_cast<float>(cur[0]),
-                     static_cast<float>(cur[1]), static_cast<float>(dist), hw, col});
-      dist += std::hypot(cur[0] - prev[0], cur[1] - prev[1]);
-      prev = cur;
+    double prevUx = 0.0, prevUy = 0.0;
+    for (std::size_t k = 1; k < n; ++k) {
+      const double dx = p[k].x - p[k - 1].x, dy = p[k].y - p[k - 1].y;
+      const double len2 = dx * dx + dy * dy;
+      if (len2 <= 0.0) continue;
+      float caps = 0.0f;
+      double len = 0.0, ux = 0.0, uy = 0.0;
+      if (n == 2) {  // the common case of single segments needs no direction
+        caps = kCapStart;
+      } else {
+        len = std::sqrt(len2);
+        ux = dx / len, uy = dy / len;
+        if (o == first) {
+          caps = kCapStart;
+        } else if (prevUx * ux + prevUy * uy < kSharpTurnCos) {
+          caps = kCapStart;
+          o[-1].caps += kCapEnd;
+          o[-2].caps += kCapEnd;
+        }
+      }
+      const SegmentRecord r{static_cast<float>(p[k - 1].x - origin.x), static_cast<float>(p[k - 1].y - origin.y),
+                            static_cast<float>(p[k].x - origin.x),     static_cast<float>(p[k].y - origin.y),
+                            static_cast<float>(dist), caps, hw, col};
+      o[0] = r;
+      o[1] = r;
+      o += 2;
+      dist += len;
+      prevUx = ux, prevUy = uy;
     }
-  }
-}
-
-void expandSegments(const std::vector<SegmentInstance>& segs, std::vector<LineVertex>& out) {
-  out.resize(segs.size() * 4);
-  LineVertex* v = out.data();
-  for (const SegmentInstance& s : segs) {
-    float dx = s.x1 - s.x0, dy = s.y1 - s.y0;
-    const float len = std::sqrt(dx * dx + dy * dy);
-    if (len > 1e-4f) {
-      dx /= len;
-      dy /= len;
+    if (o == first) {  // every point the same: one capped dot
+      const float x = static_cast<float>(p[0].x - origin.x), y = static_cast<float>(p[0].y - origin.y);
+      const SegmentRecord r{x, y, x, y, 0.0f, kCapStart + kCapEnd, hw, col};
+      o[0] = r;
+      o[1] = r;
+      o += 2;
     } else {
-      dx = 1.0f;
-      dy = 0.0f;
+      o[-1].caps += kCapEnd;
+      o[-2].caps += kCapEnd;
     }
-    const float hw = s.halfWidth;
-    const float nx = -dy * hw, ny = dx * hw, ex = dx * hw, ey = dy * hw;
-    const float a = s.dist0 - hw, b = s.dist0 + len + hw;
-    *v++ = {s.x0 - ex - nx, s.y0 - ey - ny, a, s.color};
-    *v++ = {s.x0 - ex + nx, s.y0 - ey + ny, a, s.color};
-    *v++ = {s.x1 + ex - nx, s.y1 + ey - ny, b, s.color};
-    *v++ = {s.x1 + ex + nx, s.y1 + ey + ny, b, s.color};
   }
+  return static_cast<std::size_t>(o - out) / 2;
 }
 
 void appendMarker(std::array<double, 2> c, const Marker& m, std::vector<MarkerInstance>& out) {
@@ -82,7 +107,7 @@ void appendPolygonFills(const PolygonLayer& layer, const ViewTransform& t, std::
   }
 }
 
-void appendPolygonOutlines(const PolygonLayer& layer, const ViewTransform& t, std::vector<SegmentInstance>& out) {
+void appendPolygonOutlines(const PolygonLayer& layer, const ViewTransform& t, std::vector<SegmentRecord>& out) {
   for (const Polygon& poly : layer.polygons) {
     if (poly.strokeWidthPx <= 0.0f || poly.stroke.a == 0 || poly.points.size() < 2) continue;
     for (std::size_t k = 0; k < poly.points.size(); ++k) {
@@ -99,7 +124,7 @@ void appendRect(const PixelRect& r, Rgba color, std::vector<TriVertex>& out) {
   out.insert(out.end(), {TriVertex{x0, y0, c}, {x1, y0, c}, {x1, y1, c}, {x0, y0, c}, {x1, y1, c}, {x0, y1, c}});
 }
 
-void appendRectOutline(const PixelRect& r, float widthPx, Rgba color, std::vector<SegmentInstance>& out) {
+void appendRectOutline(const PixelRect& r, float widthPx, Rgba color, std::vector<SegmentRecord>& out) {
   const std::array<double, 2> a{r.x, r.y}, b{r.x + r.width, r.y}, c{r.x + r.width, r.y + r.height}, d{r.x, r.y + r.height};
   appendSegment(a, b, widthPx, color, out);
   appendSegment(b, c, widthPx, color, out);

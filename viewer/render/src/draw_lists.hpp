@@ -1,5 +1,6 @@
 // CPU side of the renderer: turns scene primitives into flat instance arrays in PIXEL
-// coordinates (y down), using the panel's ViewTransform. No GL here; renderer.cpp uploads them.
+// coordinates (y down), using the panel's ViewTransform, except polyline layers, whose segment
+// records stay in world units (see SegmentRecord). No GL here; renderer.cpp uploads them.
 #pragma once
 
 #include <array>
@@ -14,30 +15,40 @@ namespace hyposcope::render {
 using Rgba8 = std::array<std::uint8_t, 4>;
 [[nodiscard]] inline Rgba8 rgba8(Rgba c) { return {c.r, c.g, c.b, c.a}; }
 
-// One thick segment, expanded to a quad on the CPU by expandSegments (square caps of half the
-// width, so consecutive segments of a polyline overlap at their joints instead of leaving notches).
-struct SegmentInstance {
+// One thick segment as the line shaders read it (stored twice, see writePolylineRecords). End
+// points and the dash phase are in the units of the draw's transform: metres relative to a layer
+// origin for a cached polyline layer (the pixel transform is a uniform, so panning or zooming
+// reuses the GPU buffer), pixels for the per-frame overlay. The fragment shader computes each
+// pixel's coverage of the segment's rectangle analytically (shaders.cpp): antialiased, no MSAA.
+struct SegmentRecord {
   float x0, y0, x1, y1;
-  float dist0;      // pixel length of the polyline before this segment (dash phase)
-  float halfWidth;  // pixels
+  float dist0;      // polyline length before this segment, for the dash phase
+  float caps;       // kCapStart | kCapEnd: a square cap of half the width at that end, else butt
+  float halfWidth;  // pixels (per record for the overlay; a constant attribute for cached layers)
   Rgba8 color;
 };
-static_assert(sizeof(SegmentInstance) == 28);
+static_assert(sizeof(SegmentRecord) == 32);
+inline constexpr float kCapStart = 1.0f, kCapEnd = 2.0f;
 
-// A corner of an expanded segment quad; four per segment, drawn as two indexed triangles.
-struct LineVertex {
-  float x, y;
-  float dist;  // pixel distance along the polyline, for dashes
-  Rgba8 color;
-};
-static_assert(sizeof(LineVertex) == 16);
+// Records of every polyline of a layer, relative to origin, in world units. Polyline ends get
+// square caps; inside a polyline, a joint gets caps on both sides only where it turns by more
+// than ~25 degrees (so corners stay filled), and butt ends elsewhere, so translucent curves do not
+// darken at every sample point where square caps would overlap. Zero-length segments are dropped
+// unless a polyline has nothing else (then one capped dot). Colours: the per-polyline colour when
+// the layer has them, else style.color (the renderer passes a constant then).
+//
+// Each record is written twice in a row (out[2k] == out[2k+1]): a wide GL line reads one per
+// vertex, without instancing, which llvmpipe draws faster (a million segments: 1.55 s of CPU
+// against 1.8-2.7 s instanced); the quad path reads every other record as an instance. out must
+// hold 2 * layer.segmentCount() records; returns how many segments were written (at most
+// segmentCount()).
+std::size_t writePolylineRecords(const PolylineLayer& layer, Point2 origin, SegmentRecord* out);
+// The centre of the bounding box of the layer's points: the origin that keeps float offsets small.
+[[nodiscard]] Point2 recordOrigin(const PolylineLayer& layer);
 
-// Four vertices per segment, in the order (p0 - n, p0 + n, p1 - n, p1 + n), extended by half the
-// width at both ends. The quad of segment k is triangles (4k, 4k+1, 4k+2) and (4k+2, 4k+1, 4k+3).
-// Expanding here keeps the line shader trivial and identical on every driver (no geometry
-// shader, no instancing). Measured on llvmpipe, instanced quads were no faster: a million
-// segments cost about 4 s at 1024x1024 either way, spent in rasterisation, not in vertex work.
-void expandSegments(const std::vector<SegmentInstance>& segs, std::vector<LineVertex>& out);
+// Pixel-space records (overlay, legend, polygon outlines): square caps at both ends.
+void appendSegment(std::array<double, 2> a, std::array<double, 2> b, float widthPx, Rgba color,
+                   std::vector<SegmentRecord>& out);
 
 // A marker quad; the fragment shader evaluates the shape's signed distance (antialiased edge).
 struct MarkerInstance {
@@ -66,16 +77,13 @@ struct TexVertex {
   float x, y, u, v;
 };
 
-void appendPolylines(const PolylineLayer& layer, const ViewTransform& t, std::vector<SegmentInstance>& out);
-void appendSegment(std::array<double, 2> a, std::array<double, 2> b, float widthPx, Rgba color,
-                   std::vector<SegmentInstance>& out);
 void appendMarkers(const PointLayer& layer, const ViewTransform& t, std::vector<MarkerInstance>& out);
 void appendMarker(std::array<double, 2> centre, const Marker& m, std::vector<MarkerInstance>& out);
 // Fills of the polygons that have one (ear clipping), and their outlines.
 void appendPolygonFills(const PolygonLayer& layer, const ViewTransform& t, std::vector<TriVertex>& out);
-void appendPolygonOutlines(const PolygonLayer& layer, const ViewTransform& t, std::vector<SegmentInstance>& out);
+void appendPolygonOutlines(const PolygonLayer& layer, const ViewTransform& t, std::vector<SegmentRecord>& out);
 void appendRect(const PixelRect& r, Rgba color, std::vector<TriVertex>& out);
-void appendRectOutline(const PixelRect& r, float widthPx, Rgba color, std::vector<SegmentInstance>& out);
+void appendRectOutline(const PixelRect& r, float widthPx, Rgba color, std::vector<SegmentRecord>& out);
 void appendText(const std::string& text, std::array<double, 2> topLeft, float sizePx, Rgba color,
                 std::vector<GlyphInstance>& out);
 void appendLabels(const TextLayer& layer, const ViewTransform& t, std::vector<GlyphInstance>& out);

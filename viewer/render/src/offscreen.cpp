@@ -1,6 +1,7 @@
 #include "hyposcope/render/offscreen.hpp"
 
 #include <algorithm>
+#include <chrono>
 #include <cstring>
 #include <optional>
 
@@ -15,6 +16,7 @@ struct OffscreenRenderer::Impl {
   int wantedSamples = 4;
   int samples = 0;  // in use for the current FBO
   int width = 0, height = 0;
+  RenderTimings timings;
   GLuint drawFbo = 0, drawRb = 0;        // multisampled when samples > 0, else the only target
   GLuint resolveFbo = 0, resolveRb = 0;  // single-sampled copy to read from (MSAA only)
 
@@ -80,7 +82,7 @@ Result<OffscreenRenderer> OffscreenRenderer::create(OffscreenOptions options) {
   if (!ctx) return ctx.error();
   auto impl = std::make_unique<Impl>(std::move(ctx).value());
   impl->wantedSamples = options.samples;
-  auto r = Renderer::create();
+  auto r = Renderer::create(options.renderer);
   if (!r) return r.error();
   impl->renderer.emplace(std::move(r).value());
   impl->samples = std::min(options.samples > 1 ? options.samples : 0, impl->renderer->glInfo().maxSamples);
@@ -98,18 +100,31 @@ Result<RgbaImage> OffscreenRenderer::render(const Scene& scene, int width, int h
   }
   if (auto ok = d.ensureTargets(width, height); !ok) return ok.error();
 
+  using Clock = std::chrono::steady_clock;
+  auto since = [](Clock::time_point t) { return std::chrono::duration<double, std::milli>(Clock::now() - t).count(); };
+  d.timings = {};
+  auto t0 = Clock::now();
   glBindFramebuffer(GL_FRAMEBUFFER, d.drawFbo);
   if (auto ok = d.renderer->draw(scene, {width, height}); !ok) {
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
     return ok.error();
   }
+  d.timings.drawMs = since(t0);
+  // The pixels are read back right after, so waiting here costs nothing and splits the time.
+  t0 = Clock::now();
+  glFinish();
+  d.timings.rasterMs = since(t0);
   GLuint readFbo = d.drawFbo;
   if (d.samples > 0) {
+    t0 = Clock::now();
     glBindFramebuffer(GL_READ_FRAMEBUFFER, d.drawFbo);
     glBindFramebuffer(GL_DRAW_FRAMEBUFFER, d.resolveFbo);
     glBlitFramebuffer(0, 0, width, height, 0, 0, width, height, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+    glFinish();
+    d.timings.resolveMs = since(t0);
     readFbo = d.resolveFbo;
   }
+  t0 = Clock::now();
   RgbaImage img;
   img.width = width;
   img.height = height;
@@ -131,12 +146,14 @@ Result<RgbaImage> OffscreenRenderer::render(const Scene& scene, int width, int h
     std::memcpy(a, b, stride);
     std::memcpy(b, row.data(), stride);
   }
+  d.timings.readbackMs = since(t0);
   return img;
 }
 
 int OffscreenRenderer::samples() const { return impl_->samples > 0 ? impl_->samples : 0; }
 const GlInfo& OffscreenRenderer::glInfo() const { return impl_->renderer->glInfo(); }
 const DrawStats& OffscreenRenderer::lastStats() const { return impl_->renderer->lastStats(); }
+const RenderTimings& OffscreenRenderer::lastTimings() const { return impl_->timings; }
 const EglContext& OffscreenRenderer::context() const { return impl_->context; }
 
 }  // namespace hyposcope::render

@@ -2,8 +2,10 @@
 #include "hyposcope/render/renderer.hpp"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdint>
+#include <optional>
 #include <variant>
 #include <vector>
 
@@ -21,6 +23,27 @@ struct CachedTexture {
   float opacity = 1.0f;
   GLuint texture = 0;
   bool used = false;
+};
+
+// A polyline layer's segment records in a GPU buffer, in world units around `origin`. Keyed by
+// the layer's content id, so the same layer drawn again (next frame, another panel, a copied
+// scene) costs no CPU work and no upload; pan and zoom only change uniforms.
+struct CachedLines {
+  std::uint64_t contentId = 0;
+  Point2 origin;
+  GLuint buffer = 0;
+  std::size_t count = 0;
+  bool used = false;
+};
+
+class Stopwatch {
+ public:
+  [[nodiscard]] double ms() const {
+    return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start_).count();
+  }
+
+ private:
+  std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
 };
 
 void floatAttrib(GLuint loc, GLint n, GLsizei stride, std::size_t offset, bool instanced) {
@@ -58,37 +81,48 @@ PixelRect crisp(const PixelRect& r) {
 }  // namespace
 
 struct Renderer::Impl {
+  RendererOptions options;
   GlInfo info;
   DrawStats stats;
-  GLuint segProg = 0, markerProg = 0, triProg = 0, imageProg = 0, glyphProg = 0;
-  GLint segFb = -1, segDash = -1, markerFb = -1, triFb = -1, imageFb = -1, imageTex = -1, glyphFb = -1, glyphAtlas = -1;
-  GLuint segVao = 0, markerVao = 0, triVao = 0, imageVao = 0, glyphVao = 0;
-  GLuint segIndices = 0, markerCorners = 0, glyphCorners = 0;
-  GLuint segVbo = 0, markerVbo = 0, triVbo = 0, imageVbo = 0, glyphVbo = 0;
+  GLuint lineProg = 0, lineQuadProg = 0, markerProg = 0, triProg = 0, imageProg = 0, glyphProg = 0;
+  struct LineUniforms {
+    GLint framebuffer = -1, origin = -1, scale = -1, dash = -1;
+  } lineU, lineQuadU;
+  GLint markerFb = -1, triFb = -1, imageFb = -1, imageTex = -1, glyphFb = -1, glyphAtlas = -1;
+  GLuint lineVao = 0, markerVao = 0, triVao = 0, imageVao = 0, glyphVao = 0;
+  GLuint markerCorners = 0, glyphCorners = 0;
+  GLuint lineVbo = 0, markerVbo = 0, triVbo = 0, imageVbo = 0, glyphVbo = 0;
   GLuint fontTexture = 0;
   std::vector<CachedTexture> textures;
+  std::vector<CachedLines> lineCache;
   // Scratch arrays, reused across layers and frames.
-  std::vector<SegmentInstance> segs;
-  std::vector<LineVertex> lineVertices;
-  std::size_t indexedSegments = 0;  // quads the index buffer covers
+  std::vector<SegmentRecord> segs;  // pixel-space overlay segments
+  std::vector<SegmentRecord> segsTwice;  // the same, each record twice (the layout drawRecords reads)
   std::vector<MarkerInstance> markers;
   std::vector<TriVertex> tris;
   std::vector<GlyphInstance> glyphs;
 
   ~Impl() {
-    for (GLuint p : {segProg, markerProg, triProg, imageProg, glyphProg})
+    for (GLuint p : {lineProg, lineQuadProg, markerProg, triProg, imageProg, glyphProg})
       if (p) glDeleteProgram(p);
-    const GLuint vaos[] = {segVao, markerVao, triVao, imageVao, glyphVao};
+    const GLuint vaos[] = {lineVao, markerVao, triVao, imageVao, glyphVao};
     glDeleteVertexArrays(5, vaos);
-    const GLuint bufs[] = {segIndices, markerCorners, glyphCorners, segVbo, markerVbo, triVbo, imageVbo, glyphVbo};
-    glDeleteBuffers(8, bufs);
+    const GLuint bufs[] = {markerCorners, glyphCorners, lineVbo, markerVbo, triVbo, imageVbo, glyphVbo};
+    glDeleteBuffers(7, bufs);
     if (fontTexture) glDeleteTextures(1, &fontTexture);
     for (const CachedTexture& t : textures) glDeleteTextures(1, &t.texture);
+    for (const CachedLines& c : lineCache) glDeleteBuffers(1, &c.buffer);
   }
 
   Result<void> init();
   Result<GLuint> texture(const ImageLayer& l);
+  const CachedLines& cachedLines(const PolylineLayer& l);
   void setFramebuffer(float w, float h);
+  // Draws count records from buffer. constColor / constHalfWidth replace the records' own
+  // colour / half width (then the attribute arrays stay off); maxHalfWidth sizes the GL lines.
+  void drawRecords(GLuint buffer, std::size_t count, std::array<double, 2> originPx, std::array<float, 2> scale,
+                   const Dash* dash, std::optional<Rgba> constColor, std::optional<float> constHalfWidth,
+                   float maxHalfWidth);
   void drawSegments(const Dash* dash);
   void drawMarkers();
   void drawTriangles();
@@ -111,16 +145,31 @@ Result<void> Renderer::Impl::init() {
   glGetIntegerv(GL_MAX_TEXTURE_SIZE, &info.maxTextureSize);
   glGetIntegerv(GL_MAX_RENDERBUFFER_SIZE, &info.maxRenderbufferSize);
 
+  GLint flags = 0;
+  glGetIntegerv(GL_CONTEXT_FLAGS, &flags);
+  GLfloat aliased[2] = {1, 1}, smooth[2] = {1, 1};
+  glGetFloatv(GL_ALIASED_LINE_WIDTH_RANGE, aliased);
+  glGetFloatv(GL_SMOOTH_LINE_WIDTH_RANGE, smooth);
+  // A forward-compatible context refuses widths above 1 (GL 3.3 core, appendix E.2.1).
+  info.maxLineWidth = (flags & GL_CONTEXT_FLAG_FORWARD_COMPATIBLE_BIT) ? 1.0f : std::min(aliased[1], smooth[1]);
+
+  const std::string lineVs = std::string("#version 330 core\n") + kLineBody;
+  const std::string lineQuadVs = std::string("#version 330 core\n#define HS_QUADS 1\n") + kLineBody;
   struct P { GLuint* prog; const char* name; const char* vs; const char* fs; };
-  for (const P& p : {P{&segProg, "segment", kSegmentVs, kSegmentFs}, P{&markerProg, "marker", kMarkerVs, kMarkerFs},
+  for (const P& p : {P{&lineProg, "line", lineVs.c_str(), kLineFs}, P{&lineQuadProg, "line (quads)", lineQuadVs.c_str(), kLineFs},
+                     P{&markerProg, "marker", kMarkerVs, kMarkerFs},
                      P{&triProg, "triangle", kTriangleVs, kTriangleFs}, P{&imageProg, "image", kImageVs, kImageFs},
                      P{&glyphProg, "glyph", kGlyphVs, kGlyphFs}}) {
     auto prog = buildProgram(p.name, p.vs, p.fs);
     if (!prog) return prog.error();
     *p.prog = *prog;
   }
-  segFb = glGetUniformLocation(segProg, "uFramebuffer");
-  segDash = glGetUniformLocation(segProg, "uDash");
+  for (auto [prog, u] : {std::pair{lineProg, &lineU}, {lineQuadProg, &lineQuadU}}) {
+    u->framebuffer = glGetUniformLocation(prog, "uFramebuffer");
+    u->origin = glGetUniformLocation(prog, "uOrigin");
+    u->scale = glGetUniformLocation(prog, "uScale");
+    u->dash = glGetUniformLocation(prog, "uDash");
+  }
   markerFb = glGetUniformLocation(markerProg, "uFramebuffer");
   triFb = glGetUniformLocation(triProg, "uFramebuffer");
   imageFb = glGetUniformLocation(imageProg, "uFramebuffer");
@@ -130,18 +179,11 @@ Result<void> Renderer::Impl::init() {
 
   GLuint vaos[5];
   glGenVertexArrays(5, vaos);
-  segVao = vaos[0], markerVao = vaos[1], triVao = vaos[2], imageVao = vaos[3], glyphVao = vaos[4];
+  lineVao = vaos[0], markerVao = vaos[1], triVao = vaos[2], imageVao = vaos[3], glyphVao = vaos[4];
   GLuint bufs[5];
   glGenBuffers(5, bufs);
-  segVbo = bufs[0], markerVbo = bufs[1], triVbo = bufs[2], imageVbo = bufs[3], glyphVbo = bufs[4];
-
-  glBindVertexArray(segVao);
-  glGenBuffers(1, &segIndices);
-  glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, segIndices);  // recorded in the VAO
-  glBindBuffer(GL_ARRAY_BUFFER, segVbo);
-  floatAttrib(0, 2, sizeof(LineVertex), 0, false);
-  floatAttrib(1, 1, sizeof(LineVertex), offsetof(LineVertex, dist), false);
-  colorAttrib(2, sizeof(LineVertex), offsetof(LineVertex, color), false);
+  lineVbo = bufs[0], markerVbo = bufs[1], triVbo = bufs[2], imageVbo = bufs[3], glyphVbo = bufs[4];
+  // lineVao's attribute arrays point at a different buffer per draw (drawRecords).
 
   glBindVertexArray(markerVao);
   markerCorners = staticBuffer({-1, -1, 1, -1, -1, 1, 1, 1});
@@ -213,35 +255,98 @@ Result<GLuint> Renderer::Impl::texture(const ImageLayer& l) {
   return tex;
 }
 
+const CachedLines& Renderer::Impl::cachedLines(const PolylineLayer& l) {
+  for (CachedLines& c : lineCache) {
+    if (c.contentId == l.contentId()) {
+      c.used = true;
+      ++stats.lineBuffersReused;
+      return c;
+    }
+  }
+  CachedLines c;
+  c.contentId = l.contentId();
+  c.used = true;
+  const std::size_t capacity = 2 * l.segmentCount();
+  glGenBuffers(1, &c.buffer);
+  glBindBuffer(GL_ARRAY_BUFFER, c.buffer);
+  glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(capacity * sizeof(SegmentRecord)), nullptr, GL_STATIC_DRAW);
+  // Written straight into the buffer's storage: no scratch copy of a million records.
+  void* mem = capacity ? glMapBufferRange(GL_ARRAY_BUFFER, 0, static_cast<GLsizeiptr>(capacity * sizeof(SegmentRecord)),
+                                          GL_MAP_WRITE_BIT | GL_MAP_INVALIDATE_BUFFER_BIT)
+                       : nullptr;
+  if (mem) {
+    const Stopwatch build;
+    c.origin = recordOrigin(l);
+    c.count = writePolylineRecords(l, c.origin, static_cast<SegmentRecord*>(mem));
+    stats.buildMs += build.ms();
+    if (!glUnmapBuffer(GL_ARRAY_BUFFER)) c.count = 0;  // storage lost (GL 3.3 core 2.9.3): draw nothing
+  }
+  ++stats.lineBuffersBuilt;
+  lineCache.push_back(c);
+  return lineCache.back();
+}
+
 void Renderer::Impl::setFramebuffer(float w, float h) {
-  for (auto [prog, loc] : {std::pair{segProg, segFb}, {markerProg, markerFb}, {triProg, triFb},
-                           {imageProg, imageFb}, {glyphProg, glyphFb}}) {
+  for (auto [prog, loc] : {std::pair{lineProg, lineU.framebuffer}, {lineQuadProg, lineQuadU.framebuffer},
+                           {markerProg, markerFb}, {triProg, triFb}, {imageProg, imageFb}, {glyphProg, glyphFb}}) {
     glUseProgram(prog);
     glUniform2f(loc, w, h);
   }
 }
 
+void Renderer::Impl::drawRecords(GLuint buffer, std::size_t count, std::array<double, 2> originPx,
+                                 std::array<float, 2> scale, const Dash* dash, std::optional<Rgba> constColor,
+                                 std::optional<float> constHalfWidth, float maxHalfWidth) {
+  if (count == 0) return;
+  // 2 sqrt(2) hw + 2: the parallelogram of an aliased wide line then holds the coverage
+  // footprint at any angle (see kLineBody).
+  const float lineWidth = 2.8285f * maxHalfWidth + 2.001f;
+  const bool wide = options.lines == LineTechnique::WideLines ||
+                    (options.lines == LineTechnique::Auto && lineWidth <= info.maxLineWidth);
+  const LineUniforms& u = wide ? lineU : lineQuadU;
+  glUseProgram(wide ? lineProg : lineQuadProg);
+  glUniform2f(u.origin, static_cast<float>(originPx[0]), static_cast<float>(originPx[1]));
+  glUniform2f(u.scale, scale[0], scale[1]);
+  glUniform2f(u.dash, dash ? dash->onPx : 0.0f, dash ? dash->offPx : 0.0f);
+  glBindVertexArray(lineVao);
+  glBindBuffer(GL_ARRAY_BUFFER, buffer);
+  // Wide lines read one record per vertex; quads one per instance, skipping the second copy.
+  const bool perVertex = wide;
+  const GLsizei stride = (perVertex ? 1 : 2) * static_cast<GLsizei>(sizeof(SegmentRecord));
+  floatAttrib(0, 4, stride, offsetof(SegmentRecord, x0), !perVertex);
+  floatAttrib(1, 2, stride, offsetof(SegmentRecord, dist0), !perVertex);
+  // A disabled array reads the current generic attribute value: one value for the whole draw.
+  if (constHalfWidth) {
+    glDisableVertexAttribArray(2);
+    glVertexAttrib1f(2, *constHalfWidth);
+  } else {
+    floatAttrib(2, 1, stride, offsetof(SegmentRecord, halfWidth), !perVertex);
+  }
+  if (constColor) {
+    glDisableVertexAttribArray(3);
+    glVertexAttrib4f(3, constColor->r / 255.0f, constColor->g / 255.0f, constColor->b / 255.0f, constColor->a / 255.0f);
+  } else {
+    colorAttrib(3, stride, offsetof(SegmentRecord, color), !perVertex);
+  }
+  if (wide) {  // one record per vertex (each is stored twice)
+    glLineWidth(lineWidth);
+    glDrawArrays(GL_LINES, 0, static_cast<GLsizei>(2 * count));
+  } else {  // one instance per record pair
+    glDrawArraysInstanced(GL_TRIANGLE_STRIP, 0, 4, static_cast<GLsizei>(count));
+  }
+  stats.segments += count;
+}
+
 void Renderer::Impl::drawSegments(const Dash* dash) {
   if (segs.empty()) return;
-  glUseProgram(segProg);
-  glUniform2f(segDash, dash ? dash->onPx : 0.0f, dash ? dash->offPx : 0.0f);
-  glBindVertexArray(segVao);
-  if (segs.size() > indexedSegments) {  // grow the shared quad index pattern (never shrinks)
-    const std::size_t n = std::max(segs.size(), 2 * indexedSegments);
-    std::vector<std::uint32_t> idx(n * 6);
-    for (std::size_t k = 0; k < n; ++k) {
-      const auto b = static_cast<std::uint32_t>(4 * k);
-      const std::uint32_t q[6] = {b, b + 1, b + 2, b + 2, b + 1, b + 3};
-      std::copy(q, q + 6, idx.begin() + static_cast<std::ptrdiff_t>(6 * k));
-    }
-    glBufferData(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLsizeiptr>(idx.size() * sizeof(std::uint32_t)), idx.data(),
-                 GL_STATIC_DRAW);
-    indexedSegments = n;
+  float maxHw = 0.0f;
+  segsTwice.clear();
+  for (const SegmentRecord& r : segs) {
+    maxHw = std::max(maxHw, r.halfWidth);
+    segsTwice.insert(segsTwice.end(), {r, r});
   }
-  expandSegments(segs, lineVertices);
-  upload(segVbo, lineVertices);
-  glDrawElements(GL_TRIANGLES, static_cast<GLsizei>(segs.size() * 6), GL_UNSIGNED_INT, nullptr);
-  stats.segments += segs.size();
+  upload(lineVbo, segsTwice);
+  drawRecords(lineVbo, segs.size(), {0.0, 0.0}, {1.0f, 1.0f}, dash, std::nullopt, std::nullopt, maxHw);
   segs.clear();
 }
 
@@ -300,21 +405,31 @@ Result<void> Renderer::Impl::drawLayer(const Layer& layer, const ViewTransform& 
                    ++stats.images;
                  },
                  [&](const PolylineLayer& l) {
-                   appendPolylines(l, t, segs);
-                   drawSegments(l.style.dash ? &*l.style.dash : nullptr);
+                   if (l.polylineCount() == 0) return;
+                   const CachedLines& c = cachedLines(l);
+                   const float hw = std::max(l.style.widthPx, 1.0f) / 2.0f;
+                   const auto s = static_cast<float>(t.scale);
+                   drawRecords(c.buffer, c.count, t.toPixel(c.origin), {s, -s}, l.style.dash ? &*l.style.dash : nullptr,
+                               l.hasPerPolylineColors() ? std::nullopt : std::optional<Rgba>(l.style.color), hw, hw);
                  },
                  [&](const PointLayer& l) {
+                   const Stopwatch build;
                    appendMarkers(l, t, markers);
+                   stats.buildMs += build.ms();
                    drawMarkers();
                  },
                  [&](const PolygonLayer& l) {
+                   const Stopwatch build;
                    appendPolygonFills(l, t, tris);
-                   drawTriangles();
                    appendPolygonOutlines(l, t, segs);
+                   stats.buildMs += build.ms();
+                   drawTriangles();
                    drawSegments(nullptr);
                  },
                  [&](const TextLayer& l) {
+                   const Stopwatch build;
                    appendLabels(l, t, glyphs);
+                   stats.buildMs += build.ms();
                    drawGlyphs();
                  },
              },
@@ -332,11 +447,13 @@ void Renderer::Impl::drawOverlay(const Scene& scene, const Panel& panel, const P
                scene.layout.textPx, kBlack, glyphs);
   }
   if (panel.scaleBar) {
-    const ScaleBarLayout sb = scaleBarLayout(pl);
+    const ScaleBarLayout sb = scaleBarLayout(pl, scene.layout.textPx);
+    appendRect(sb.box, kScaleBarBoxColor, tris);
+    drawTriangles();  // under the bar and its label
     appendSegment({sb.from[0], sb.from[1] - 4}, sb.from, 2.0f, kBlack, segs);
     appendSegment(sb.from, sb.to, 2.0f, kBlack, segs);
     appendSegment(sb.to, {sb.to[0], sb.to[1] - 4}, 2.0f, kBlack, segs);
-    appendText(sb.label, {sb.from[0], sb.from[1] - 6 - textHeightPx(scene.layout.textPx)}, scene.layout.textPx, kBlack, glyphs);
+    appendText(sb.label, sb.labelTopLeft, scene.layout.textPx, kBlack, glyphs);
   }
   drawSegments(nullptr);
   drawGlyphs();
@@ -380,8 +497,9 @@ Renderer::Renderer(Renderer&&) noexcept = default;
 Renderer& Renderer::operator=(Renderer&&) noexcept = default;
 Renderer::~Renderer() = default;
 
-Result<Renderer> Renderer::create() {
+Result<Renderer> Renderer::create(RendererOptions options) {
   auto impl = std::make_unique<Impl>();
+  impl->options = options;
   if (auto r = impl->init(); !r) return r.error();
   return Renderer(std::move(impl));
 }
@@ -406,6 +524,7 @@ Result<void> Renderer::draw(const Scene& scene, FramebufferSize size) {
   glClear(GL_COLOR_BUFFER_BIT);
   d.setFramebuffer(static_cast<float>(size.width), static_cast<float>(size.height));
   for (CachedTexture& t : d.textures) t.used = false;
+  for (CachedLines& c : d.lineCache) c.used = false;
 
   const auto layouts = layoutPanels(scene, size.width, size.height);
   Result<void> result;
@@ -428,6 +547,11 @@ Result<void> Renderer::draw(const Scene& scene, FramebufferSize size) {
   glBindVertexArray(0);
   glUseProgram(0);
 
+  for (std::size_t i = d.lineCache.size(); i-- > 0;) {
+    if (d.lineCache[i].used) continue;
+    glDeleteBuffers(1, &d.lineCache[i].buffer);
+    d.lineCache.erase(d.lineCache.begin() + static_cast<std::ptrdiff_t>(i));
+  }
   for (std::size_t i = d.textures.size(); i-- > 0;) {
     if (d.textures[i].used) continue;
     glDeleteTextures(1, &d.textures[i].texture);

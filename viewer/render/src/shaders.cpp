@@ -10,27 +10,99 @@ namespace hyposcope::render {
   "uniform vec2 uFramebuffer;\n" \
   "vec4 toNdc(vec2 p) { return vec4(p.x / uFramebuffer.x * 2.0 - 1.0, 1.0 - p.y / uFramebuffer.y * 2.0, 0.0, 1.0); }\n"
 
-const char* const kSegmentVs = "#version 330 core\n" HS_PIXEL_TO_NDC R"(
-layout(location = 0) in vec2 aPos;   // already expanded to the quad's corner (draw_lists.cpp)
-layout(location = 1) in float aDist;
-layout(location = 2) in vec4 aColor;
+// Thick lines with analytic antialiasing. Each segment is one SegmentRecord (draw_lists.hpp),
+// stored twice; the vertex shader places it in pixels (uOrigin + end * uScale) and emits a
+// footprint that holds every pixel the segment touches, either as a wide GL line (HS_QUADS
+// undefined: vertex 2k is the start, 2k+1 the end, each reading its own copy of the record) or
+// as an instanced triangle strip (HS_QUADS defined, for drivers without wide lines).
+//
+// The fragment shader computes the exact fraction of its pixel (a unit square) that lies inside
+// the segment's infinite strip of width 2 hw, times the fraction between its two (capped) ends,
+// and blends with that alpha: smooth edges with no MSAA. Projected on a direction with absolute
+// components (M, m), M >= m, a pixel spreads over a trapezoid of support s = M + m (1 along the
+// axes, sqrt(2) on the diagonals); pixelCdf integrates it. Because the exact coverages of the
+// pixels tiling the plane add up to the strip's area, a line's ink per unit length is the same at
+// every angle and sub-pixel offset (a box filter of width 1 would make a 1-px line at 45 degrees
+// ripple by +-10 % along its length).
+//
+// Footprint: coverage is non-zero up to hw + s/2 across the line and cap + s/2 past its ends.
+// GL rasterises an aliased wide line as a parallelogram cut along its major axis, whose extent
+// across the line is (width/2) M; the renderer sets glLineWidth to 2 sqrt(2) hw + 2 for the
+// widest record (enough up to 45 degrees), and the shader lengthens each end by what the slanted
+// cut loses, (hw + s/2) m/M, plus half a pixel for the rasteriser's end rule.
+const char* const kLineBody = HS_PIXEL_TO_NDC R"(
+uniform vec2 uOrigin;  // pixel position of the records' origin
+uniform vec2 uScale;   // pixels per record unit in x and y (y < 0 for world units)
+layout(location = 0) in vec4 aEnds;      // x0, y0, x1, y1 relative to the origin
+layout(location = 1) in vec2 aDistCaps;  // dash phase at (x0, y0) in record units; cap bits
+layout(location = 2) in float aHalfWidth;  // pixels
+layout(location = 3) in vec4 aColor;
+out vec4 vLine;    // start (px) and unit direction: the same at every vertex, so interpolation keeps them
+out vec4 vParams;  // length (px), half width, cap length at the start, at the end
+out float vDist;   // dash phase at the start (px)
 out vec4 vColor;
-out float vDist;
 void main() {
-  vDist = aDist;
+  vec2 a = uOrigin + aEnds.xy * uScale;
+  vec2 b = uOrigin + aEnds.zw * uScale;
+  vec2 d = b - a;
+  float len = length(d);
+  vec2 u = len > 1e-4 ? d / len : vec2(1.0, 0.0);
+  int caps = int(aDistCaps.y + 0.5);
+  float hw = aHalfWidth;
+  float capA = (caps & 1) != 0 ? hw : 0.0;
+  float capB = (caps & 2) != 0 ? hw : 0.0;
+  float bigger = max(abs(u.x), abs(u.y)), smaller = min(abs(u.x), abs(u.y));
+  float halfSpread = 0.5 * (bigger + smaller);  // half the pixel's projected extent
+#ifdef HS_QUADS
+  vec2 n = vec2(-u.y, u.x) * (hw + halfSpread);
+  vec2 p = gl_VertexID < 2 ? a - u * (capA + halfSpread) : b + u * (capB + halfSpread);
+  p += (gl_VertexID & 1) == 0 ? -n : n;
+#else
+  float e = halfSpread + (hw + halfSpread) * smaller / bigger + 0.5;
+  vec2 p = (gl_VertexID & 1) == 0 ? a - u * (capA + e) : b + u * (capB + e);
+#endif
+  vLine = vec4(a, u);
+  vParams = vec4(len, hw, capA, capB);
+  vDist = aDistCaps.x * abs(uScale.x);
   vColor = aColor;
-  gl_Position = toNdc(aPos);
+  gl_Position = toNdc(p);
 }
 )";
 
-const char* const kSegmentFs = R"(#version 330 core
+const char* const kLineFs = R"(#version 330 core
+uniform vec2 uFramebuffer;
 uniform vec2 uDash;  // on, off in pixels; on <= 0: solid
-in vec4 vColor;
+in vec4 vLine;
+in vec4 vParams;
 in float vDist;
+in vec4 vColor;
 out vec4 fragColor;
+// The fraction of the pixel below x, measured from its centre along a direction with absolute
+// components (big, small): the integral of a trapezoid of support big + small.
+float pixelCdf(float x, float big, float small) {
+  float s = big + small;
+  float t = clamp(x + 0.5 * s, 0.0, s);
+  float k = 0.5 / (big * small);
+  float v = s - t;
+  return t < small ? t * t * k : (t > big ? 1.0 - v * v * k : (t - 0.5 * small) / big);
+}
 void main() {
-  if (uDash.x > 0.0 && mod(max(vDist, 0.0), uDash.x + uDash.y) > uDash.x) discard;
-  fragColor = vColor;
+  vec2 p = vec2(gl_FragCoord.x, uFramebuffer.y - gl_FragCoord.y);  // pixel centre, y down
+  vec2 q = p - vLine.xy;
+  vec2 u = vLine.zw;
+  float along = dot(q, u);
+  float across = abs(u.x * q.y - u.y * q.x);
+  float big = max(abs(u.x), abs(u.y)), small = max(min(abs(u.x), abs(u.y)), 1e-3);
+  float hw = vParams.y;
+  float coverage = (pixelCdf(hw - across, big, small) - pixelCdf(-hw - across, big, small)) *
+                   (pixelCdf(along + vParams.z, big, small) - pixelCdf(along - vParams.x - vParams.w, big, small));
+  float phase = vDist + along;  // distance along the polyline; a start cap (phase < 0) is on
+  if (uDash.x > 0.0 && phase > 0.0) {  // this dash's and the next dash's share of the pixel
+    float period = uDash.x + uDash.y, f = mod(phase, period);
+    coverage *= clamp(min(f + 0.5, uDash.x + 0.5 - f), 0.0, 1.0) + clamp(f - period + 0.5, 0.0, 1.0);
+  }
+  if (coverage <= 0.0) discard;
+  fragColor = vec4(vColor.rgb, vColor.a * coverage);
 }
 )";
 

@@ -8,8 +8,10 @@
 
 namespace hyposcope::render {
 
-extern const char* const kSegmentVs;
-extern const char* const kSegmentFs;
+// The line vertex shader without its "#version" line: prefix "#version 330 core\n", and
+// "#define HS_QUADS\n" for the triangle-strip variant.
+extern const char* const kLineBody;
+extern const char* const kLineFs;
 extern const char* const kMarkerVs;
 extern const char* const kMarkerFs;
 extern const char* const kTriangleVs;

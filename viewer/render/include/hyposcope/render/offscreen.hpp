@@ -1,6 +1,6 @@
 // Off-screen rendering without a display: an EGL context (Mesa's surfaceless platform first, the
 // default display with a pbuffer second), an FBO with an RGBA8 colour renderbuffer (multisampled
-// when the driver offers it, resolved before reading), and glReadPixels into an RgbaImage
+// when asked for and the driver offers it, resolved before reading), and glReadPixels into an RgbaImage
 // (top row first). Encoding PNG is the caller's choice (png_codec.hpp).
 //
 // One OffscreenRenderer per thread at a time: render() makes its context current on the calling
@@ -43,7 +43,20 @@ class EglContext {
 };
 
 struct OffscreenOptions {
-  int samples = 4;  // MSAA samples wanted; clamped to GL_MAX_SAMPLES; 0 or 1 = no MSAA
+  // MSAA samples wanted; clamped to GL_MAX_SAMPLES; 0 or 1 = no MSAA. None by default: lines and
+  // markers are antialiased in their fragment shaders, so MSAA only smooths polygon-fill and
+  // rotated-map edges, and on llvmpipe it triples the cost of a frame (per-sample blending and a
+  // resolve blit; bench_render --samples 4 measures it).
+  int samples = 0;
+  RendererOptions renderer;
+};
+
+// Where the last render() spent its time (wall clock, ms), for benchmarks.
+struct RenderTimings {
+  double drawMs = 0.0;      // Renderer::draw: CPU geometry (DrawStats::buildMs) and GL submission
+  double rasterMs = 0.0;    // waiting for the GL to finish drawing (llvmpipe rasterises here)
+  double resolveMs = 0.0;   // MSAA resolve blit (0 without MSAA)
+  double readbackMs = 0.0;  // glReadPixels and flipping the rows top-down
 };
 
 class OffscreenRenderer {
@@ -63,6 +76,7 @@ class OffscreenRenderer {
   [[nodiscard]] int samples() const;  // MSAA samples in use (0 = none)
   [[nodiscard]] const GlInfo& glInfo() const;
   [[nodiscard]] const DrawStats& lastStats() const;
+  [[nodiscard]] const RenderTimings& lastTimings() const;
   [[nodiscard]] const EglContext& context() const;
 
  private:
