@@ -126,7 +126,7 @@ double medianMs(int n, const std::function<void()>& f) {
 
 int main(int argc, char** argv) {
   int repeat = 9;
-  int samples = 4;
+  int samples = 0;  // the renderer's default: lines antialias in the shader
   std::filesystem::path out = "/tmp";
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
