@@ -52,7 +52,8 @@ Exit status: 0 done; 3 done, but some problems could not be read (their runs are
 )";
 
 std::string shellQuote(const std::string& s) {
-  if (!s.empty() && s.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789-_./,=:") ==
+  if (!s.empty() && s.find_first_not_of(
+                        "abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789-_./,=:") ==
                         std::string::npos) {
     return s;
   }
@@ -82,7 +83,8 @@ class ProgressBar {
   void operator()(const BenchProgress& p) {
     if (!p.loadError.empty()) {
       clear();
-      std::cerr << "hyposcope bench: " << p.loadError << "\n  (its runs are recorded as failed; continuing)\n";
+      std::cerr << "hyposcope bench: " << p.loadError
+                << "\n  (its runs are recorded as failed; continuing)\n";
       return;
     }
     const double eta = p.runsDone > 0 ? p.elapsed * static_cast<double>(p.runsTotal - p.runsDone) /
@@ -92,9 +94,9 @@ class ProgressBar {
     const int filled = p.runsTotal ? static_cast<int>(kWidth * p.runsDone / p.runsTotal) : kWidth;
     std::string line = "[" + std::string(static_cast<std::size_t>(filled), '#') +
                        std::string(static_cast<std::size_t>(kWidth - filled), '-') + "] " +
-                       std::to_string(p.runsDone) + "/" + std::to_string(p.runsTotal) + " runs  problem " +
-                       std::to_string(p.problemOrdinal) + "/" + std::to_string(p.problemsTotal) + " " +
-                       p.problem + "  " +
+                       std::to_string(p.runsDone) + "/" + std::to_string(p.runsTotal) +
+                       " runs  problem " + std::to_string(p.problemOrdinal) + "/" +
+                       std::to_string(p.problemsTotal) + " " + p.problem + "  " +
                        (tty_ ? std::string(modeName(p.mode)) + " " + std::to_string(p.hypotheses) +
                                    (p.hypotheses == 1 ? " map" : " maps")
                              : std::string("done")) +
@@ -112,7 +114,8 @@ class ProgressBar {
 
  private:
   void clear() {
-    if (tty_ && lastWidth_ > 0) std::cerr << "\r" << std::string(lastWidth_, ' ') << "\r" << std::flush;
+    if (tty_ && lastWidth_ > 0)
+      std::cerr << "\r" << std::string(lastWidth_, ' ') << "\r" << std::flush;
     lastWidth_ = 0;
   }
   bool tty_;
@@ -134,16 +137,17 @@ int writeAndReport(const BenchResults& results, const std::string& outDir, const
   std::cout << benchMarkdown(results);
   std::size_t errors = 0;
   for (const RunRecord& r : results.runs) errors += r.status == "error" ? 1 : 0;
-  std::cerr << "hyposcope " << cmd << ": " << results.runs.size() << " runs written to " << outDir << "/ ("
-            << kBenchMarkdownFile << ", " << kBenchCsvFile << ", " << kBenchJsonFile << ", "
-            << kBenchPathDurationSvg << ", " << kBenchPlanningTimeSvg << ")\n";
+  std::cerr << "hyposcope " << cmd << ": " << results.runs.size() << " runs written to " << outDir
+            << "/ (" << kBenchMarkdownFile << ", " << kBenchCsvFile << ", " << kBenchJsonFile
+            << ", " << kBenchPathDurationSvg << ", " << kBenchPlanningTimeSvg << ")\n";
   if (!results.timingComparable()) {
-    std::cerr << "hyposcope " << cmd << ": timings are NOT for comparison (problems planned in parallel "
+    std::cerr << "hyposcope " << cmd
+              << ": timings are NOT for comparison (problems planned in parallel "
                  "or shards from different machines)\n";
   }
   if (errors > 0) {
-    std::cerr << "hyposcope " << cmd << ": " << errors << " run(s) could not start (status \"error\"; see "
-              << kBenchMarkdownFile << ")\n";
+    std::cerr << "hyposcope " << cmd << ": " << errors
+              << " run(s) could not start (status \"error\"; see " << kBenchMarkdownFile << ")\n";
     return 3;
   }
   return 0;
@@ -158,7 +162,8 @@ int runMerge(const Argv& argv) {
   if (!args.ok()) return usageError("bench merge", args.error());
   const auto out = args.get("out");
   if (!out) return usageError("bench merge", "--out DIR is required");
-  if (args.positional().empty()) return usageError("bench merge", "expected at least one shard folder");
+  if (args.positional().empty())
+    return usageError("bench merge", "expected at least one shard folder");
   std::vector<BenchResults> parts;
   for (const std::string& dir : args.positional()) {
     std::error_code ec;
@@ -190,7 +195,8 @@ int runBench(const Argv& argv) {
     return 0;
   }
   if (!args.ok()) return usageError("bench", args.error());
-  if (args.positional().size() != 1) return usageError("bench", "expected exactly one DATASET folder");
+  if (args.positional().size() != 1)
+    return usageError("bench", "expected exactly one DATASET folder");
 
   BenchOptions options;
   if (auto m = args.get("modes")) {
@@ -208,11 +214,13 @@ int runBench(const Argv& argv) {
   const auto jobs = args.integer("jobs");
   if (!args.ok()) return usageError("bench", args.error());
   if (timeLimit) {
-    if (*timeLimit < 0 || *timeLimit > 3600) return usageError("bench", "--time-limit must be in [0, 3600] s");
+    if (*timeLimit < 0 || *timeLimit > 3600)
+      return usageError("bench", "--time-limit must be in [0, 3600] s");
     options.settings.timeLimit = *timeLimit;
   }
   if (epsilon) {
-    if (*epsilon < 1.0 || *epsilon > 100.0) return usageError("bench", "--epsilon must be in [1, 100]");
+    if (*epsilon < 1.0 || *epsilon > 100.0)
+      return usageError("bench", "--epsilon must be in [1, 100]");
     options.settings.epsilon = *epsilon;
   }
   if (jobs) {
@@ -245,7 +253,8 @@ int runBench(const Argv& argv) {
   } else {
     out = "out/bench-" + safeName(results->datasetName);
     if (options.shard.count > 1) {
-      out += "-shard" + std::to_string(options.shard.index) + "of" + std::to_string(options.shard.count);
+      out += "-shard" + std::to_string(options.shard.index) + "of" +
+             std::to_string(options.shard.count);
     }
   }
   return writeAndReport(*results, out, "bench");

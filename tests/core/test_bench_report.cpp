@@ -59,7 +59,8 @@ BenchResults handMade() {
   r.sources.push_back(e);
   const double veh[] = {10, 11, 12, 13, 100};
   for (std::size_t i = 0; i < 5; ++i) {
-    r.runs.push_back(solvedRun(i, Mode::SH, 1, 1.0 + static_cast<double>(i), 10.0 * static_cast<double>(i + 1)));
+    r.runs.push_back(
+        solvedRun(i, Mode::SH, 1, 1.0 + static_cast<double>(i), 10.0 * static_cast<double>(i + 1)));
     r.runs.push_back(solvedRun(i, Mode::VEH, 2, 0.5, veh[i]));
     if (i == 0) {
       RunRecord x;
@@ -132,10 +133,11 @@ TEST(BenchCsv, OneRowPerRunWithTheDocumentedColumns) {
                         "2025-01-02T03:04:05Z", "--modes sh,veh,gegrh"}) {
     EXPECT_NE(meta.find(s), std::string::npos) << s;
   }
-  EXPECT_EQ(line,
-            "problem_index,problem,name,mode,hypotheses,status,solved,time_limit_hit,planning_time,"
-            "time_to_first_solution,path_duration,search_cost,epsilon,expansions,reroute_expansions,"
-            "generated,reroutes,failed_reroutes,revisions,iterations,error");
+  EXPECT_EQ(
+      line,
+      "problem_index,problem,name,mode,hypotheses,status,solved,time_limit_hit,planning_time,"
+      "time_to_first_solution,path_duration,search_cost,epsilon,expansions,reroute_expansions,"
+      "generated,reroutes,failed_reroutes,revisions,iterations,error");
   const auto header = csvSplit(line);
   std::vector<std::vector<std::string>> rows;
   while (std::getline(in, line)) rows.push_back(csvSplit(line));
@@ -162,8 +164,8 @@ TEST(BenchJson, SchemaKeysAsDocumented) {
   const auto j = nlohmann::json::parse(benchJson(r));
   std::set<std::string> top;
   for (const auto& item : j.items()) top.insert(item.key());
-  EXPECT_EQ(top, (std::set<std::string>{"format", "version", "dataset", "settings", "timing_comparable",
-                                         "sources", "runs", "summary"}));
+  EXPECT_EQ(top, (std::set<std::string>{"format", "version", "dataset", "settings",
+                                        "timing_comparable", "sources", "runs", "summary"}));
   EXPECT_EQ(j["format"], "hyposcope-bench");
   EXPECT_EQ(j["version"], 1);
   EXPECT_EQ(j["dataset"]["problems"], 5);
@@ -227,7 +229,10 @@ TEST(BenchJson, BadFilesGiveErrorsNamingFileAndField) {
       {[](auto& j) { j["runs"][0]["hypotheses"] = 9; }, "runs[0].hypotheses"},
       {[](auto& j) { j["runs"][0]["extra"] = 1; }, "runs[0].extra"},
       {[](auto& j) { j["runs"][3] = 7; }, "runs[3]"},
-      {[](auto& j) { j["settings"]["modes"] = {"sh", "sh"}; }, "settings.modes"},
+      {[](auto& j) {
+         j["settings"]["modes"] = {"sh", "sh"};
+       },
+       "settings.modes"},
       {[](auto& j) { j["sources"][0]["shard"]["index"] = 5; }, "sources[0].shard.index"},
       {[](auto& j) { j.erase("dataset"); }, "dataset"},
   };
@@ -250,7 +255,8 @@ TEST(BenchMarkdown, TableShapedLikeThePapers) {
   EXPECT_NE(md.find("## 2 hypotheses"), std::string::npos);
   EXPECT_NE(md.find("| Average | SH (newest map) | VEH | GEGRH |"), std::string::npos);
   // Means and half-widths worked by hand (see test_bench_stats): 3 ± 1.963, 30 ± 19.632.
-  EXPECT_NE(md.find("| Planning time (s) | 3.000 ± 1.963 | 0.500 ± 0.000 |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| Planning time (s) | 3.000 ± 1.963 | 0.500 ± 0.000 |"), std::string::npos)
+      << md;
   EXPECT_NE(md.find("| Path duration (s) | 30.00 ± 19.63 | 29.20 ± "), std::string::npos) << md;
   EXPECT_NE(md.find("| Solved | 5/5 (100.0%) | 5/5 (100.0%) | 3/5 (60.0%) |"), std::string::npos);
   EXPECT_NE(md.find("| Time-limit hits | 0 | 0 | 1 |"), std::string::npos);

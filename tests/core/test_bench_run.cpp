@@ -29,10 +29,10 @@ BenchOptions options(std::vector<Mode> modes = {Mode::SH, Mode::VEH, Mode::GEGRH
 void expectSameOutcomes(const std::vector<RunRecord>& a, const std::vector<RunRecord>& b) {
   ASSERT_EQ(a.size(), b.size());
   for (std::size_t i = 0; i < a.size(); ++i) {
-    EXPECT_TRUE(sameOutcome(a[i], b[i])) << "run " << i << ": " << a[i].problem << " "
-                                         << modeName(a[i].mode) << " " << a[i].hypotheses
-                                         << " vs " << b[i].problem << " " << modeName(b[i].mode)
-                                         << " " << b[i].hypotheses;
+    EXPECT_TRUE(sameOutcome(a[i], b[i]))
+        << "run " << i << ": " << a[i].problem << " " << modeName(a[i].mode) << " "
+        << a[i].hypotheses << " vs " << b[i].problem << " " << modeName(b[i].mode) << " "
+        << b[i].hypotheses;
   }
 }
 
@@ -46,8 +46,11 @@ TEST(BenchRun, EveryModeAndCountWithShOncePerProblem) {
   ASSERT_EQ(r->runs.size(), 3u * (1 + 2 + 2));  // SH once, VEH and GEGRH at 2 and 3
   std::vector<std::tuple<std::size_t, Mode, int>> order;
   for (const RunRecord& x : r->runs) order.emplace_back(x.problemIndex, x.mode, x.hypotheses);
-  const std::vector<std::tuple<std::size_t, Mode, int>> first5 = {
-      {0, Mode::SH, 1}, {0, Mode::VEH, 2}, {0, Mode::VEH, 3}, {0, Mode::GEGRH, 2}, {0, Mode::GEGRH, 3}};
+  const std::vector<std::tuple<std::size_t, Mode, int>> first5 = {{0, Mode::SH, 1},
+                                                                  {0, Mode::VEH, 2},
+                                                                  {0, Mode::VEH, 3},
+                                                                  {0, Mode::GEGRH, 2},
+                                                                  {0, Mode::GEGRH, 3}};
   EXPECT_TRUE(std::equal(first5.begin(), first5.end(), order.begin()));
   for (const RunRecord& x : r->runs) {
     EXPECT_EQ(x.problem, "p00" + std::to_string(x.problemIndex) + ".json");
@@ -292,7 +295,8 @@ TEST(BenchMerge, RefusesIncompleteDuplicateOrMismatchedShards) {
 
   auto missing = mergeResults({parts[0]});
   ASSERT_FALSE(missing.ok());
-  EXPECT_NE(missing.error().message.find("shard missing"), std::string::npos) << missing.error().message;
+  EXPECT_NE(missing.error().message.find("shard missing"), std::string::npos)
+      << missing.error().message;
 
   auto twice = mergeResults({parts[0], parts[1], parts[1]});
   ASSERT_FALSE(twice.ok());

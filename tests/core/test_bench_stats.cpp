@@ -14,8 +14,12 @@ namespace {
 constexpr double kPi = std::numbers::pi;
 
 // Closed forms of the t quantile (Hill 1970, and textbook derivations of the t density).
-double tQuantileDf1(double p) { return std::tan(kPi * (p - 0.5)); }
-double tQuantileDf2(double p) { return (2 * p - 1) / std::sqrt(2 * p * (1 - p)); }
+double tQuantileDf1(double p) {
+  return std::tan(kPi * (p - 0.5));
+}
+double tQuantileDf2(double p) {
+  return (2 * p - 1) / std::sqrt(2 * p * (1 - p));
+}
 double tQuantileDf4(double p) {  // upper half, p > 0.5
   const double a = 4 * p * (1 - p);
   const double q = std::cos(std::acos(std::sqrt(a)) / 3) / std::sqrt(a);
@@ -134,7 +138,8 @@ TEST(BoxStats, WhiskersStopAtOneAndAHalfIqr) {
   ASSERT_EQ(b.outliers.size(), 1u);
   EXPECT_EQ(b.outliers[0], 100.0);
 
-  // -50 and 10..14: q1 = x[1] + 0.25 = 10.25, q3 = x[3] + 0.75 = 12.75, IQR 2.5, fences 6.5 and 16.5.
+  // -50 and 10..14: q1 = x[1] + 0.25 = 10.25, q3 = x[3] + 0.75 = 12.75, IQR 2.5, fences 6.5
+  // and 16.5.
   const BoxStats low = boxStats(std::vector<double>{10, 11, -50, 12, 13, 14});
   EXPECT_DOUBLE_EQ(low.q1, 10.25);
   EXPECT_DOUBLE_EQ(low.q3, 12.75);

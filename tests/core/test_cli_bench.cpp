@@ -71,7 +71,8 @@ TEST_F(CliBench, HelpAndUsageErrors) {
 
 TEST_F(CliBench, DemoDatasetEndToEnd) {
   const fs::path out = dir() / "demo";
-  auto r = bench(demo() + " --modes sh,veh,gegrh --hypotheses 2,3 --time-limit 0.5 --out " + out.string());
+  auto r = bench(demo() + " --modes sh,veh,gegrh --hypotheses 2,3 --time-limit 0.5 --out " +
+                 out.string());
   ASSERT_EQ(r.code, 0) << r.err;
   // The table on stdout, progress and the file list on stderr.
   EXPECT_NE(r.out.find("## 2 hypotheses"), std::string::npos) << r.out;
@@ -107,8 +108,8 @@ TEST_F(CliBench, ShardsMergedByTheCliEqualASingleRun) {
   ASSERT_EQ(bench(common + " --out " + (dir() / "all").string()).code, 0);
   ASSERT_EQ(bench(common + " --shard 0/2 --out " + (dir() / "s0").string()).code, 0);
   ASSERT_EQ(bench(common + " --shard 1/2 --out " + (dir() / "s1").string()).code, 0);
-  auto merged = bench("merge " + (dir() / "s1").string() + " " + (dir() / "s0").string() + " --out " +
-                      (dir() / "merged").string());
+  auto merged = bench("merge " + (dir() / "s1").string() + " " + (dir() / "s0").string() +
+                      " --out " + (dir() / "merged").string());
   ASSERT_EQ(merged.code, 0) << merged.err;
   auto all = readBenchJson(dir() / "all" / kBenchJsonFile);
   auto m = readBenchJson(dir() / "merged" / kBenchJsonFile);
@@ -150,7 +151,8 @@ TEST_F(CliBench, BrokenProblemsAreNamedAndTheRestIsPlanned) {
 TEST_F(CliBench, ParallelJobsSayTimingsAreNotForComparison) {
   const fs::path data = dir() / "tiny";
   testing::writeTinyDataset(data, 2);
-  auto r = bench(data.string() + " --modes sh --jobs 2 --time-limit 0 --out " + (dir() / "out").string());
+  auto r = bench(data.string() + " --modes sh --jobs 2 --time-limit 0 --out " +
+                 (dir() / "out").string());
   ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_NE(r.err.find("not for comparison"), std::string::npos);
   EXPECT_NE(r.out.find("Timings are not for comparison"), std::string::npos);

@@ -28,9 +28,9 @@ struct SampleSummary {
   double stddev = 0.0;  // sample standard deviation (n - 1 in the denominator)
   double ci95 = 0.0;    // half-width of the 95% interval of the mean: t(0.975, n-1) * s / sqrt(n)
   double min = 0.0;
-  double q1 = 0.0;      // 25th percentile (type 7)
+  double q1 = 0.0;  // 25th percentile (type 7)
   double median = 0.0;
-  double q3 = 0.0;      // 75th percentile
+  double q3 = 0.0;  // 75th percentile
   double max = 0.0;
 };
 [[nodiscard]] SampleSummary summarize(std::span<const double> values);

@@ -53,16 +53,16 @@ struct RunRecord {
   std::string problem;           // problem file, relative to the dataset folder
   std::string name;              // the problem's "name" ("" when it could not be read)
   Mode mode = Mode::SH;
-  int hypotheses = 1;            // maps planned with (1 for SH)
-  std::string status;            // solveStatusName(), or "error" when the run could not start
-  bool solved = false;           // a solution in the primary map was returned
-  bool timeLimitHit = false;     // the deadline passed (with or without a solution)
-  double planningTime = 0.0;     // s, wall clock of Planner::solve (0 for "error")
+  int hypotheses = 1;                 // maps planned with (1 for SH)
+  std::string status;                 // solveStatusName(), or "error" when the run could not start
+  bool solved = false;                // a solution in the primary map was returned
+  bool timeLimitHit = false;          // the deadline passed (with or without a solution)
+  double planningTime = 0.0;          // s, wall clock of Planner::solve (0 for "error")
   double timeToFirstSolution = -1.0;  // s, -1 when none
-  double pathDuration = 0.0;     // s, duration of the primary trajectory (0 when unsolved)
-  double searchCost = 0.0;       // s, the mean-over-hypotheses cost the search optimised
-  double epsilon = 0.0;          // epsilon of the returned solution
-  std::uint64_t expansions = 0;  // main-search expansions
+  double pathDuration = 0.0;          // s, duration of the primary trajectory (0 when unsolved)
+  double searchCost = 0.0;            // s, the mean-over-hypotheses cost the search optimised
+  double epsilon = 0.0;               // epsilon of the returned solution
+  std::uint64_t expansions = 0;       // main-search expansions
   std::uint64_t rerouteExpansions = 0;
   std::uint64_t generated = 0;
   std::uint64_t reroutes = 0;
@@ -85,13 +85,13 @@ struct GroupSummary {
   int hypotheses = 1;
   std::size_t runs = 0;
   std::size_t solved = 0;
-  std::size_t errors = 0;          // runs with status "error" (the problem could not be planned)
+  std::size_t errors = 0;  // runs with status "error" (the problem could not be planned)
   std::size_t timeLimitHits = 0;
-  SampleSummary planningTime;      // over runs that planned (status != "error")
-  SampleSummary pathDuration;      // over solved runs
-  SampleSummary expansions;        // over runs that planned
-  SampleSummary reroutes;          // over runs that planned
-  std::vector<double> planningTimes;   // the samples, in record order (for box plots)
+  SampleSummary planningTime;         // over runs that planned (status != "error")
+  SampleSummary pathDuration;         // over solved runs
+  SampleSummary expansions;           // over runs that planned
+  SampleSummary reroutes;             // over runs that planned
+  std::vector<double> planningTimes;  // the samples, in record order (for box plots)
   std::vector<double> pathDurations;
 };
 // Groups in table order: SH first, then each hypothesis count ascending, modes in settings order.
@@ -100,8 +100,8 @@ struct GroupSummary {
 
 // Where and how a run happened; a merged result keeps one per shard.
 struct MachineInfo {
-  std::string cpu;          // /proc/cpuinfo "model name"
-  unsigned cores = 0;       // logical CPUs ("processor" entries of /proc/cpuinfo)
+  std::string cpu;             // /proc/cpuinfo "model name"
+  unsigned cores = 0;          // logical CPUs ("processor" entries of /proc/cpuinfo)
   std::uint64_t ramBytes = 0;  // /proc/meminfo MemTotal
   std::string hostname;
   bool operator==(const MachineInfo&) const = default;
@@ -114,11 +114,11 @@ struct RunEnvironment {
   std::string gitRev;
   std::string buildType;
   std::string compiler;
-  std::string date;         // ISO 8601 UTC, when the run started
-  std::string command;      // the command line
+  std::string date;     // ISO 8601 UTC, when the run started
+  std::string command;  // the command line
   Shard shard;
-  int jobs = 1;             // problems planned in parallel (> 1: timings are not comparable)
-  double wallTime = 0.0;    // s for the whole (sharded) run
+  int jobs = 1;           // problems planned in parallel (> 1: timings are not comparable)
+  double wallTime = 0.0;  // s for the whole (sharded) run
   bool operator==(const RunEnvironment&) const = default;
 };
 // This binary on this machine, now.
@@ -141,15 +141,15 @@ struct BenchProgress {
   std::size_t runsDone = 0;
   std::size_t runsTotal = 0;
   std::size_t problemsDone = 0;
-  std::size_t problemsTotal = 0;  // in this shard
-  std::size_t problemOrdinal = 0; // 1-based position of this run's problem in the shard
-  std::string problem;            // the problem of the run that just finished
+  std::size_t problemsTotal = 0;   // in this shard
+  std::size_t problemOrdinal = 0;  // 1-based position of this run's problem in the shard
+  std::string problem;             // the problem of the run that just finished
   Mode mode = Mode::SH;
   int hypotheses = 1;
-  double elapsed = 0.0;           // s since the benchmark started
-  bool problemFinished = false;   // this was the problem's last run
+  double elapsed = 0.0;          // s since the benchmark started
+  bool problemFinished = false;  // this was the problem's last run
   const RunRecord* record = nullptr;
-  std::string loadError;          // set when the problem file could not be read
+  std::string loadError;  // set when the problem file could not be read
 };
 using BenchProgressFn = std::function<void(const BenchProgress&)>;
 
@@ -167,11 +167,9 @@ struct BenchOptions {
                                                 const BenchOptions& options,
                                                 const BenchProgressFn& progress = {});
 // The runs of one problem (already read, or the error reading it) in every mode and count.
-[[nodiscard]] std::vector<RunRecord> runProblem(const Result<Problem>& problem,
-                                                std::size_t problemIndex,
-                                                const std::string& problemId,
-                                                const BenchSettings& settings,
-                                                const std::function<void(const RunRecord&)>& onRun = {});
+[[nodiscard]] std::vector<RunRecord> runProblem(
+    const Result<Problem>& problem, std::size_t problemIndex, const std::string& problemId,
+    const BenchSettings& settings, const std::function<void(const RunRecord&)>& onRun = {});
 
 // Combines shards: settings and dataset must agree, every problem must appear exactly once.
 [[nodiscard]] Result<BenchResults> mergeResults(const std::vector<BenchResults>& parts);
@@ -179,7 +177,8 @@ struct BenchOptions {
 // Outputs. The JSON holds everything (format "hyposcope-bench", version kBenchFormatVersion);
 // parseBenchJson accepts exactly what benchJson writes.
 [[nodiscard]] std::string benchJson(const BenchResults& results);
-[[nodiscard]] Result<BenchResults> parseBenchJson(const std::string& text, const std::string& source);
+[[nodiscard]] Result<BenchResults> parseBenchJson(const std::string& text,
+                                                  const std::string& source);
 [[nodiscard]] Result<BenchResults> readBenchJson(const std::filesystem::path& file);
 [[nodiscard]] std::string benchCsv(const BenchResults& results);
 [[nodiscard]] std::string benchMarkdown(const BenchResults& results);
@@ -193,6 +192,7 @@ inline constexpr const char* kBenchMarkdownFile = "summary.md";
 inline constexpr const char* kBenchPathDurationSvg = "box_path_duration.svg";
 inline constexpr const char* kBenchPlanningTimeSvg = "box_planning_time.svg";
 // Writes all five files into dir (created if needed).
-[[nodiscard]] Result<void> writeBenchOutputs(const BenchResults& results, const std::filesystem::path& dir);
+[[nodiscard]] Result<void> writeBenchOutputs(const BenchResults& results,
+                                             const std::filesystem::path& dir);
 
 }  // namespace hyposcope

@@ -15,7 +15,7 @@ namespace {
 
 constexpr double kWidth = 760;
 constexpr double kHeight = 460;
-constexpr double kLeft = 78;    // room for tick labels and the axis title
+constexpr double kLeft = 78;  // room for tick labels and the axis title
 constexpr double kRight = 24;
 constexpr double kTop = 48;
 constexpr double kBottom = 92;  // room for the group labels and the footer
@@ -57,7 +57,8 @@ Ticks niceTicks(double lo, double hi, int target = 6) {
   t.lo = std::floor(lo / step + 1e-9) * step;
   t.hi = std::ceil(hi / step - 1e-9) * step;
   t.decimals = std::max(0, -static_cast<int>(std::floor(std::log10(step) + 1e-9)));
-  if (std::fabs(step / std::pow(10.0, -t.decimals) - std::round(step / std::pow(10.0, -t.decimals))) > 1e-6) {
+  if (std::fabs(step / std::pow(10.0, -t.decimals) -
+                std::round(step / std::pow(10.0, -t.decimals))) > 1e-6) {
     ++t.decimals;  // 2.5 x 10^k needs one more digit
   }
   return t;
@@ -119,29 +120,36 @@ std::string benchBoxPlotSvg(const BenchResults& results, BoxPlotMetric metric) {
   std::ostringstream os;
   os << R"(<svg xmlns="http://www.w3.org/2000/svg" width=")" << kWidth << R"(" height=")" << kHeight
      << R"(" viewBox="0 0 )" << kWidth << " " << kHeight
-     << R"(" font-family="DejaVu Sans, Helvetica, Arial, sans-serif">)" << "\n";
-  os << "<title>" << escapeXml(what + " per mode and hypothesis count: " + results.datasetName) << "</title>\n";
-  os << "<desc>" << escapeXml("hyposcope bench " + std::string(kBenchFormat) + " " +
-                              std::to_string(kBenchFormatVersion));
+     << R"(" font-family="DejaVu Sans, Helvetica, Arial, sans-serif">)"
+     << "\n";
+  os << "<title>" << escapeXml(what + " per mode and hypothesis count: " + results.datasetName)
+     << "</title>\n";
+  os << "<desc>"
+     << escapeXml("hyposcope bench " + std::string(kBenchFormat) + " " +
+                  std::to_string(kBenchFormatVersion));
   for (const auto& s : results.sources) {
     os << escapeXml("; " + s.date + " " + s.machine.cpu + " " + std::to_string(s.machine.cores) +
-                    " CPUs, hyposcope " + s.version + " " + s.gitRev + " " + s.buildType + ": " + s.command);
+                    " CPUs, hyposcope " + s.version + " " + s.gitRev + " " + s.buildType + ": " +
+                    s.command);
   }
   os << "</desc>\n";
-  os << R"(<rect width="100%" height="100%" fill="white"/>)" << "\n";
-  os << R"(<text x=")" << kWidth / 2 << R"(" y="24" text-anchor="middle" font-size="16" font-weight="bold">)"
-     << escapeXml(what + " (" + results.datasetName + ", " + std::to_string(results.datasetProblems) +
-                  " problems)")
+  os << R"(<rect width="100%" height="100%" fill="white"/>)"
+     << "\n";
+  os << R"(<text x=")" << kWidth / 2
+     << R"(" y="24" text-anchor="middle" font-size="16" font-weight="bold">)"
+     << escapeXml(what + " (" + results.datasetName + ", " +
+                  std::to_string(results.datasetProblems) + " problems)")
      << "</text>\n";
 
   // Grid, ticks and the y axis.
-  os << R"(<g class="axis" font-size="12" fill="#222">)" << "\n";
+  os << R"(<g class="axis" font-size="12" fill="#222">)"
+     << "\n";
   for (int k = 0;; ++k) {
     const double v = ticks.lo + k * ticks.step;
     if (v > ticks.hi + ticks.step * 1e-6) break;
     const double y = py(v);
-    os << R"(<line x1=")" << num(kLeft) << R"(" x2=")" << num(kLeft + plotW) << R"(" y1=")" << num(y)
-       << R"(" y2=")" << num(y) << R"(" stroke="#e4e4e4"/>)";
+    os << R"(<line x1=")" << num(kLeft) << R"(" x2=")" << num(kLeft + plotW) << R"(" y1=")"
+       << num(y) << R"(" y2=")" << num(y) << R"(" stroke="#e4e4e4"/>)";
     os << R"(<line x1=")" << num(kLeft - 5) << R"(" x2=")" << num(kLeft) << R"(" y1=")" << num(y)
        << R"(" y2=")" << num(y) << R"(" stroke="#222"/>)";
     os << R"(<text x=")" << num(kLeft - 8) << R"(" y=")" << num(y + 4) << R"(" text-anchor="end">)"
@@ -149,49 +157,59 @@ std::string benchBoxPlotSvg(const BenchResults& results, BoxPlotMetric metric) {
   }
   os << R"(<line x1=")" << num(kLeft) << R"(" x2=")" << num(kLeft) << R"(" y1=")" << num(kTop)
      << R"(" y2=")" << num(kTop + plotH) << R"(" stroke="#222"/>)";
-  os << R"(<line x1=")" << num(kLeft) << R"(" x2=")" << num(kLeft + plotW) << R"(" y1=")" << num(kTop + plotH)
-     << R"(" y2=")" << num(kTop + plotH) << R"(" stroke="#222"/>)" << "\n";
+  os << R"(<line x1=")" << num(kLeft) << R"(" x2=")" << num(kLeft + plotW) << R"(" y1=")"
+     << num(kTop + plotH) << R"(" y2=")" << num(kTop + plotH) << R"(" stroke="#222"/>)"
+     << "\n";
   const double cy = kTop + plotH / 2;
-  os << R"(<text x="20" y=")" << num(cy) << R"(" text-anchor="middle" font-size="13" transform="rotate(-90 20 )"
-     << num(cy) << R"lit()">)lit" << what << " (s)</text>\n</g>\n";
+  os << R"(<text x="20" y=")" << num(cy)
+     << R"(" text-anchor="middle" font-size="13" transform="rotate(-90 20 )" << num(cy)
+     << R"lit()">)lit" << what << " (s)</text>\n</g>\n";
 
   if (drawLimit) {
     const double y = py(limit);
-    os << R"(<g class="time-limit"><line x1=")" << num(kLeft) << R"(" x2=")" << num(kLeft + plotW) << R"(" y1=")"
-       << num(y) << R"(" y2=")" << num(y) << R"(" stroke="#555" stroke-dasharray="6 4"/>)";
+    os << R"(<g class="time-limit"><line x1=")" << num(kLeft) << R"(" x2=")" << num(kLeft + plotW)
+       << R"(" y1=")" << num(y) << R"(" y2=")" << num(y)
+       << R"(" stroke="#555" stroke-dasharray="6 4"/>)";
     os << R"(<text x=")" << num(kLeft + plotW - 4) << R"(" y=")" << num(y - 5)
-       << R"(" text-anchor="end" font-size="11" fill="#555">time limit</text></g>)" << "\n";
+       << R"(" text-anchor="end" font-size="11" fill="#555">time limit</text></g>)"
+       << "\n";
   }
 
   // Separators between hypothesis counts.
   for (std::size_t i = 1; i < groups.size(); ++i) {
     if (groups[i].hypotheses == groups[i - 1].hypotheses) continue;
     const double sx = kLeft + (slotX[i] - 0.25) * slotW;
-    os << R"(<line class="separator" x1=")" << num(sx) << R"(" x2=")" << num(sx) << R"(" y1=")" << num(kTop)
-       << R"(" y2=")" << num(kTop + plotH + 56) << R"(" stroke="#bbb" stroke-dasharray="2 3"/>)" << "\n";
+    os << R"(<line class="separator" x1=")" << num(sx) << R"(" x2=")" << num(sx) << R"(" y1=")"
+       << num(kTop) << R"(" y2=")" << num(kTop + plotH + 56)
+       << R"(" stroke="#bbb" stroke-dasharray="2 3"/>)"
+       << "\n";
   }
 
   for (std::size_t i = 0; i < groups.size(); ++i) {
     const auto& g = groups[i];
     const auto& b = boxes[i];
     const double cx = px(i);
-    os << R"(<g class="box" data-mode=")" << modeName(g.mode) << R"(" data-hypotheses=")" << g.hypotheses
-       << R"(" data-n=")" << b.n << R"(">)" << "\n";
+    os << R"(<g class="box" data-mode=")" << modeName(g.mode) << R"(" data-hypotheses=")"
+       << g.hypotheses << R"(" data-n=")" << b.n << R"(">)"
+       << "\n";
     if (b.n > 0) {
       const double x0 = cx - boxW / 2;
-      os << R"(<line class="whisker" x1=")" << num(cx) << R"(" x2=")" << num(cx) << R"(" y1=")" << num(py(b.whiskerHigh))
-         << R"(" y2=")" << num(py(b.q3)) << R"(" stroke="#222"/>)";
-      os << R"(<line class="whisker" x1=")" << num(cx) << R"(" x2=")" << num(cx) << R"(" y1=")" << num(py(b.q1))
-         << R"(" y2=")" << num(py(b.whiskerLow)) << R"(" stroke="#222"/>)";
+      os << R"(<line class="whisker" x1=")" << num(cx) << R"(" x2=")" << num(cx) << R"(" y1=")"
+         << num(py(b.whiskerHigh)) << R"(" y2=")" << num(py(b.q3)) << R"(" stroke="#222"/>)";
+      os << R"(<line class="whisker" x1=")" << num(cx) << R"(" x2=")" << num(cx) << R"(" y1=")"
+         << num(py(b.q1)) << R"(" y2=")" << num(py(b.whiskerLow)) << R"(" stroke="#222"/>)";
       for (double w : {b.whiskerLow, b.whiskerHigh}) {
-        os << R"(<line class="cap" x1=")" << num(cx - boxW / 4) << R"(" x2=")" << num(cx + boxW / 4) << R"(" y1=")"
-           << num(py(w)) << R"(" y2=")" << num(py(w)) << R"(" stroke="#222"/>)";
+        os << R"(<line class="cap" x1=")" << num(cx - boxW / 4) << R"(" x2=")" << num(cx + boxW / 4)
+           << R"(" y1=")" << num(py(w)) << R"(" y2=")" << num(py(w)) << R"(" stroke="#222"/>)";
       }
       const double top = py(b.q3);
-      os << "\n" << R"(<rect class="iqr" x=")" << num(x0) << R"(" y=")" << num(top) << R"(" width=")" << num(boxW)
-         << R"(" height=")" << num(std::max(py(b.q1) - top, 0.5)) << R"(" fill="#c8c8c8" stroke="#222"/>)";
-      os << R"(<line class="median" x1=")" << num(x0) << R"(" x2=")" << num(x0 + boxW) << R"(" y1=")"
-         << num(py(b.median)) << R"(" y2=")" << num(py(b.median)) << R"(" stroke="#d62728" stroke-width="2"/>)"
+      os << "\n"
+         << R"(<rect class="iqr" x=")" << num(x0) << R"(" y=")" << num(top) << R"(" width=")"
+         << num(boxW) << R"(" height=")" << num(std::max(py(b.q1) - top, 0.5))
+         << R"(" fill="#c8c8c8" stroke="#222"/>)";
+      os << R"(<line class="median" x1=")" << num(x0) << R"(" x2=")" << num(x0 + boxW)
+         << R"(" y1=")" << num(py(b.median)) << R"(" y2=")" << num(py(b.median))
+         << R"(" stroke="#d62728" stroke-width="2"/>)"
          << "\n";
       for (double o : b.outliers) {
         os << R"(<circle class="outlier" cx=")" << num(cx) << R"(" cy=")" << num(py(o))
@@ -200,23 +218,27 @@ std::string benchBoxPlotSvg(const BenchResults& results, BoxPlotMetric metric) {
       if (!b.outliers.empty()) os << "\n";
     } else {
       os << R"(<text x=")" << num(cx) << R"(" y=")" << num(kTop + plotH / 2)
-         << R"(" text-anchor="middle" font-size="11" fill="#888">no data</text>)" << "\n";
+         << R"(" text-anchor="middle" font-size="11" fill="#888">no data</text>)"
+         << "\n";
     }
     const double ly = kTop + plotH;
-    os << R"(<text x=")" << num(cx) << R"(" y=")" << num(ly + 18) << R"(" text-anchor="middle" font-size="13">)"
-       << upper(modeName(g.mode)) << "</text>";
-    os << R"(<text x=")" << num(cx) << R"(" y=")" << num(ly + 34) << R"(" text-anchor="middle" font-size="11" fill="#444">)"
-       << g.hypotheses << (g.hypotheses == 1 ? " map" : " maps") << "</text>";
-    os << R"(<text x=")" << num(cx) << R"(" y=")" << num(ly + 49) << R"(" text-anchor="middle" font-size="10" fill="#777">n=)"
-       << b.n << "</text>\n</g>\n";
+    os << R"(<text x=")" << num(cx) << R"(" y=")" << num(ly + 18)
+       << R"(" text-anchor="middle" font-size="13">)" << upper(modeName(g.mode)) << "</text>";
+    os << R"(<text x=")" << num(cx) << R"(" y=")" << num(ly + 34)
+       << R"(" text-anchor="middle" font-size="11" fill="#444">)" << g.hypotheses
+       << (g.hypotheses == 1 ? " map" : " maps") << "</text>";
+    os << R"(<text x=")" << num(cx) << R"(" y=")" << num(ly + 49)
+       << R"(" text-anchor="middle" font-size="10" fill="#777">n=)" << b.n << "</text>\n</g>\n";
   }
 
   // Footer: what produced the numbers.
   std::string footer;
   if (!results.sources.empty()) {
     const auto& s = results.sources.front();
-    footer = "hyposcope " + s.version + " " + s.gitRev + " " + s.buildType + " · " + s.machine.cpu + " · " + s.date;
-    if (results.sources.size() > 1) footer += " · " + std::to_string(results.sources.size()) + " shards";
+    footer = "hyposcope " + s.version + " " + s.gitRev + " " + s.buildType + " · " + s.machine.cpu +
+             " · " + s.date;
+    if (results.sources.size() > 1)
+      footer += " · " + std::to_string(results.sources.size()) + " shards";
   }
   footer += duration ? " · solved runs only" : " · every run that planned";
   if (!duration && limit > 0 && !drawLimit) {
@@ -227,7 +249,8 @@ std::string benchBoxPlotSvg(const BenchResults& results, BoxPlotMetric metric) {
   if (!results.timingComparable()) footer += " · timings NOT comparable (parallel or mixed runs)";
   os << R"(<text class="legend" x="12" y=")" << num(kHeight - 24)
      << R"(" font-size="10" fill="#777">box: 25th-75th percentile · red: median · whiskers: )"
-     << R"(furthest point within 1.5 IQR · o: outliers</text>)" << "\n";
+     << R"(furthest point within 1.5 IQR · o: outliers</text>)"
+     << "\n";
   os << R"(<text class="footer" x="12" y=")" << num(kHeight - 10)
      << R"(" font-size="10" fill="#777">)" << escapeXml(footer) << "</text>\n";
   os << "</svg>\n";

@@ -15,12 +15,20 @@ using nlohmann::json;
 // Written with keys in the documented order (format and version first); read order-free.
 using ojson = nlohmann::ordered_json;
 
-ojson number(double v) { return std::isfinite(v) ? ojson(v) : ojson(nullptr); }
+ojson number(double v) {
+  return std::isfinite(v) ? ojson(v) : ojson(nullptr);
+}
 
 ojson sampleJson(const SampleSummary& s) {
-  return {{"n", s.n},           {"mean", number(s.mean)}, {"stddev", number(s.stddev)},
-          {"ci95", number(s.ci95)}, {"min", number(s.min)},   {"q1", number(s.q1)},
-          {"median", number(s.median)}, {"q3", number(s.q3)}, {"max", number(s.max)}};
+  return {{"n", s.n},
+          {"mean", number(s.mean)},
+          {"stddev", number(s.stddev)},
+          {"ci95", number(s.ci95)},
+          {"min", number(s.min)},
+          {"q1", number(s.q1)},
+          {"median", number(s.median)},
+          {"q3", number(s.q3)},
+          {"max", number(s.max)}};
 }
 
 ojson runJson(const RunRecord& r) {
@@ -33,7 +41,8 @@ ojson runJson(const RunRecord& r) {
           {"solved", r.solved},
           {"time_limit_hit", r.timeLimitHit},
           {"planning_time", r.planningTime},
-          {"time_to_first_solution", r.timeToFirstSolution >= 0 ? ojson(r.timeToFirstSolution) : ojson(nullptr)},
+          {"time_to_first_solution",
+           r.timeToFirstSolution >= 0 ? ojson(r.timeToFirstSolution) : ojson(nullptr)},
           {"path_duration", r.solved ? ojson(r.pathDuration) : ojson(nullptr)},
           {"search_cost", r.solved ? ojson(r.searchCost) : ojson(nullptr)},
           {"epsilon", r.solved ? ojson(r.epsilon) : ojson(nullptr)},
@@ -119,7 +128,8 @@ class FieldReader {
   }
   void fail(const std::string& where, const std::string& key, const std::string& what) {
     if (!error_) {
-      error_ = jsonio::fieldError(ErrorKind::Invalid, source_, where.empty() ? key : where + "." + key, what);
+      error_ = jsonio::fieldError(ErrorKind::Invalid, source_,
+                                  where.empty() ? key : where + "." + key, what);
     }
   }
 
@@ -136,10 +146,27 @@ class FieldReader {
 
 RunRecord parseRun(FieldReader& f, const json& j, const std::string& where) {
   f.keys(j,
-         {"problem_index", "problem", "name", "mode", "hypotheses", "status", "solved",
-          "time_limit_hit", "planning_time", "time_to_first_solution", "path_duration", "search_cost",
-          "epsilon", "expansions", "reroute_expansions", "generated", "reroutes", "failed_reroutes",
-          "revisions", "iterations", "error"},
+         {"problem_index",
+          "problem",
+          "name",
+          "mode",
+          "hypotheses",
+          "status",
+          "solved",
+          "time_limit_hit",
+          "planning_time",
+          "time_to_first_solution",
+          "path_duration",
+          "search_cost",
+          "epsilon",
+          "expansions",
+          "reroute_expansions",
+          "generated",
+          "reroutes",
+          "failed_reroutes",
+          "revisions",
+          "iterations",
+          "error"},
          where);
   RunRecord r;
   r.problemIndex = f.count(j, "problem_index", where);
@@ -148,8 +175,10 @@ RunRecord parseRun(FieldReader& f, const json& j, const std::string& where) {
   const std::string mode = f.str(j, "mode", where);
   if (!f.error()) {
     auto m = parseMode(mode);
-    if (!m.ok()) f.fail(where, "mode", m.error().message);
-    else r.mode = *m;
+    if (!m.ok())
+      f.fail(where, "mode", m.error().message);
+    else
+      r.mode = *m;
   }
   const std::uint64_t h = f.count(j, "hypotheses", where);
   if (!f.error() && (h < 1 || h > kMaxHypotheses)) f.fail(where, "hypotheses", "expected 1..8");
@@ -233,7 +262,9 @@ std::string benchJson(const BenchResults& results) {
                        {"runs", g.runs},
                        {"solved", g.solved},
                        {"errors", g.errors},
-                       {"success_rate", g.runs ? ojson(static_cast<double>(g.solved) / static_cast<double>(g.runs)) : ojson(nullptr)},
+                       {"success_rate",
+                        g.runs ? ojson(static_cast<double>(g.solved) / static_cast<double>(g.runs))
+                               : ojson(nullptr)},
                        {"time_limit_hits", g.timeLimitHits},
                        {"planning_time", sampleJson(g.planningTime)},
                        {"path_duration", sampleJson(g.pathDuration)},
@@ -252,7 +283,10 @@ Result<BenchResults> parseBenchJson(const std::string& text, const std::string& 
   }
   try {
     FieldReader f(source);
-    f.keys(j, {"format", "version", "dataset", "settings", "timing_comparable", "sources", "runs", "summary"}, "");
+    f.keys(j,
+           {"format", "version", "dataset", "settings", "timing_comparable", "sources", "runs",
+            "summary"},
+           "");
     BenchResults out;
     if (const json* d = f.object(j, "dataset", "")) {
       f.keys(*d, {"name", "path", "problems"}, "dataset");
@@ -271,8 +305,10 @@ Result<BenchResults> parseBenchJson(const std::string& text, const std::string& 
           list += m.is_string() ? m.get<std::string>() : m.dump();
         }
         auto parsedModes = parseModeList(list);
-        if (!parsedModes.ok()) f.fail("settings", "modes", parsedModes.error().message);
-        else out.settings.modes = *parsedModes;
+        if (!parsedModes.ok())
+          f.fail("settings", "modes", parsedModes.error().message);
+        else
+          out.settings.modes = *parsedModes;
       }
       if (const json* hyps = f.array(*s, "hypotheses", "settings")) {
         std::string list;
@@ -282,8 +318,10 @@ Result<BenchResults> parseBenchJson(const std::string& text, const std::string& 
         }
         if (!hyps->empty()) {
           auto parsedHyps = parseHypothesisList(list);
-          if (!parsedHyps.ok()) f.fail("settings", "hypotheses", parsedHyps.error().message);
-          else out.settings.hypotheses = *parsedHyps;
+          if (!parsedHyps.ok())
+            f.fail("settings", "hypotheses", parsedHyps.error().message);
+          else
+            out.settings.hypotheses = *parsedHyps;
         }
       }
       out.settings.timeLimit = f.num(*s, "time_limit", "settings");
@@ -292,15 +330,19 @@ Result<BenchResults> parseBenchJson(const std::string& text, const std::string& 
     if (const json* sources = f.array(j, "sources", "")) {
       for (std::size_t i = 0; i < sources->size() && !f.error(); ++i) {
         const std::string w = "sources[" + std::to_string(i) + "]";
-        if (!(*sources)[i].is_object()) f.fail("", w, "expected an object");
-        else out.sources.push_back(parseSource(f, (*sources)[i], w));
+        if (!(*sources)[i].is_object())
+          f.fail("", w, "expected an object");
+        else
+          out.sources.push_back(parseSource(f, (*sources)[i], w));
       }
     }
     if (const json* runs = f.array(j, "runs", "")) {
       for (std::size_t i = 0; i < runs->size() && !f.error(); ++i) {
         const std::string w = "runs[" + std::to_string(i) + "]";
-        if (!(*runs)[i].is_object()) f.fail("", w, "expected an object");
-        else out.runs.push_back(parseRun(f, (*runs)[i], w));
+        if (!(*runs)[i].is_object())
+          f.fail("", w, "expected an object");
+        else
+          out.runs.push_back(parseRun(f, (*runs)[i], w));
       }
     }
     if (f.error()) return *f.error();

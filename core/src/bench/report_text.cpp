@@ -55,7 +55,9 @@ std::string upper(std::string_view s) {
   return out;
 }
 
-std::string gib(std::uint64_t bytes) { return fixed(static_cast<double>(bytes) / (1024.0 * 1024.0 * 1024.0), 1) + " GiB"; }
+std::string gib(std::uint64_t bytes) {
+  return fixed(static_cast<double>(bytes) / (1024.0 * 1024.0 * 1024.0), 1) + " GiB";
+}
 
 std::string modeList(const BenchSettings& s) {
   std::string out;
@@ -76,8 +78,8 @@ std::string hypothesisList(const BenchSettings& s) {
 }
 
 std::string sourceLine(const RunEnvironment& e) {
-  return "shard " + std::to_string(e.shard.index) + "/" + std::to_string(e.shard.count) + ", jobs " +
-         std::to_string(e.jobs) + ", " + e.date + ", " + e.machine.cpu + ", " +
+  return "shard " + std::to_string(e.shard.index) + "/" + std::to_string(e.shard.count) +
+         ", jobs " + std::to_string(e.jobs) + ", " + e.date + ", " + e.machine.cpu + ", " +
          std::to_string(e.machine.cores) + " logical CPUs, " + gib(e.machine.ramBytes) + " RAM" +
          (e.machine.hostname.empty() ? "" : " (" + e.machine.hostname + ")") + ", hyposcope " +
          e.version + " (" + e.gitRev + ", " + e.buildType + ", " + e.compiler + "), " +
@@ -85,9 +87,10 @@ std::string sourceLine(const RunEnvironment& e) {
 }
 
 std::string settingsLine(const BenchResults& r) {
-  return "dataset " + r.datasetName + " (" + std::to_string(r.datasetProblems) + " problems), modes " +
-         modeList(r.settings) + ", hypotheses " + hypothesisList(r.settings) + ", time limit " +
-         roundTrip(r.settings.timeLimit) + " s, initial epsilon " + roundTrip(r.settings.epsilon);
+  return "dataset " + r.datasetName + " (" + std::to_string(r.datasetProblems) +
+         " problems), modes " + modeList(r.settings) + ", hypotheses " +
+         hypothesisList(r.settings) + ", time limit " + roundTrip(r.settings.timeLimit) +
+         " s, initial epsilon " + roundTrip(r.settings.epsilon);
 }
 
 std::string notComparableReason(const BenchResults& r) {
@@ -111,7 +114,8 @@ std::string columnName(const GroupSummary& g) {
   return g.mode == Mode::SH ? "SH (newest map)" : upper(modeName(g.mode));
 }
 
-void writeBlock(std::ostream& os, const std::string& title, const std::vector<const GroupSummary*>& cols) {
+void writeBlock(std::ostream& os, const std::string& title,
+                const std::vector<const GroupSummary*>& cols) {
   os << "## " << title << "\n\n| Average |";
   for (const auto* g : cols) os << " " << columnName(*g) << " |";
   os << "\n|---|";
@@ -125,7 +129,8 @@ void writeBlock(std::ostream& os, const std::string& title, const std::vector<co
   row("Planning time (s)", [](const GroupSummary& g) { return meanCi(g.planningTime, 3); });
   row("Path duration (s)", [](const GroupSummary& g) { return meanCi(g.pathDuration, 2); });
   row("Solved", [](const GroupSummary& g) {
-    const double pct = g.runs ? 100.0 * static_cast<double>(g.solved) / static_cast<double>(g.runs) : 0.0;
+    if (g.runs == 0) return std::string("0/0");
+    const double pct = 100.0 * static_cast<double>(g.solved) / static_cast<double>(g.runs);
     return std::to_string(g.solved) + "/" + std::to_string(g.runs) + " (" + fixed(pct, 1) + "%)";
   });
   row("Time-limit hits", [](const GroupSummary& g) { return std::to_string(g.timeLimitHits); });
@@ -144,8 +149,8 @@ std::string benchCsv(const BenchResults& r) {
     os << "# source " << i + 1 << ": " << sourceLine(r.sources[i]) << "\n";
     os << "# command " << i + 1 << ": " << r.sources[i].command << "\n";
   }
-  os << "# timings comparable: "
-     << (r.timingComparable() ? "yes" : "NO, " + notComparableReason(r)) << "\n";
+  os << "# timings comparable: " << (r.timingComparable() ? "yes" : "NO, " + notComparableReason(r))
+     << "\n";
   os << "problem_index,problem,name,mode,hypotheses,status,solved,time_limit_hit,planning_time,"
         "time_to_first_solution,path_duration,search_cost,epsilon,expansions,reroute_expansions,"
         "generated,reroutes,failed_reroutes,revisions,iterations,error\n";
@@ -154,10 +159,11 @@ std::string benchCsv(const BenchResults& r) {
        << modeName(x.mode) << "," << x.hypotheses << "," << x.status << "," << (x.solved ? 1 : 0)
        << "," << (x.timeLimitHit ? 1 : 0) << "," << roundTrip(x.planningTime) << ","
        << (x.timeToFirstSolution >= 0 ? roundTrip(x.timeToFirstSolution) : "") << ","
-       << (x.solved ? roundTrip(x.pathDuration) : "") << "," << (x.solved ? roundTrip(x.searchCost) : "")
-       << "," << (x.solved ? roundTrip(x.epsilon) : "") << "," << x.expansions << ","
-       << x.rerouteExpansions << "," << x.generated << "," << x.reroutes << "," << x.failedReroutes
-       << "," << x.revisions << "," << x.iterations << "," << csvField(x.error) << "\n";
+       << (x.solved ? roundTrip(x.pathDuration) : "") << ","
+       << (x.solved ? roundTrip(x.searchCost) : "") << "," << (x.solved ? roundTrip(x.epsilon) : "")
+       << "," << x.expansions << "," << x.rerouteExpansions << "," << x.generated << ","
+       << x.reroutes << "," << x.failedReroutes << "," << x.revisions << "," << x.iterations << ","
+       << csvField(x.error) << "\n";
   }
   return os.str();
 }
@@ -174,9 +180,12 @@ std::string benchMarkdown(const BenchResults& r) {
   if (!r.timingComparable()) {
     os << "**Timings are not for comparison**: " << notComparableReason(r) << ".\n\n";
   }
-  os << "Mean ± half-width of the 95% confidence interval of the mean (Student's t). Planning time, "
-        "expansions and reroutes are over every run that planned (time-limit hits included, at about "
-        "the limit); path duration is over solved runs only. SH plans on the newest map alone, so its "
+  os << "Mean ± half-width of the 95% confidence interval of the mean (Student's t). Planning "
+        "time, "
+        "expansions and reroutes are over every run that planned (time-limit hits included, at "
+        "about "
+        "the limit); path duration is over solved runs only. SH plans on the newest map alone, so "
+        "its "
         "column is the same run in every block.\n\n";
 
   const auto groups = summarizeRuns(r.runs, r.settings);
@@ -200,7 +209,8 @@ std::string benchMarkdown(const BenchResults& r) {
   std::size_t failed = 0;
   for (const RunRecord& x : r.runs) failed += x.solved ? 0 : 1;
   if (failed > 0) {
-    os << "## Runs without a solution (" << failed << ")\n\n| problem | mode | maps | status | why |\n|---|---|---:|---|---|\n";
+    os << "## Runs without a solution (" << failed
+       << ")\n\n| problem | mode | maps | status | why |\n|---|---|---:|---|---|\n";
     for (const RunRecord& x : r.runs) {
       if (x.solved) continue;
       os << "| " << mdCell(x.problem) << " | " << modeName(x.mode) << " | " << x.hypotheses << " | "
@@ -214,7 +224,9 @@ std::string benchMarkdown(const BenchResults& r) {
 Result<void> writeBenchOutputs(const BenchResults& results, const std::filesystem::path& dir) {
   std::error_code ec;
   std::filesystem::create_directories(dir, ec);
-  if (ec) return makeError(ErrorKind::Io, dir.string() + ": cannot create the output folder (" + ec.message() + ")");
+  if (ec)
+    return makeError(ErrorKind::Io,
+                     dir.string() + ": cannot create the output folder (" + ec.message() + ")");
   const std::pair<const char*, std::string> files[] = {
       {kBenchJsonFile, benchJson(results)},
       {kBenchCsvFile, benchCsv(results)},

@@ -3,8 +3,8 @@
 #include <algorithm>
 #include <atomic>
 #include <cctype>
-#include <chrono>
 #include <charconv>
+#include <chrono>
 #include <mutex>
 #include <set>
 #include <thread>
@@ -38,8 +38,8 @@ std::optional<long long> parseInteger(const std::string& s) {
   return v;
 }
 
-RunRecord baseRecord(std::size_t problemIndex, const std::string& problemId, const std::string& name,
-                     Mode mode, int hyps) {
+RunRecord baseRecord(std::size_t problemIndex, const std::string& problemId,
+                     const std::string& name, Mode mode, int hyps) {
   RunRecord r;
   r.problemIndex = problemIndex;
   r.problem = problemId;
@@ -100,8 +100,8 @@ std::string relativeId(const std::filesystem::path& file, const std::filesystem:
 Result<Shard> parseShard(const std::string& text) {
   const auto slash = text.find('/');
   const auto bad = [&] {
-    return makeError(ErrorKind::Invalid, "--shard: expected I/N with 0 <= I < N (e.g. 0/4), got '" +
-                                             text + "'");
+    return makeError(ErrorKind::Invalid,
+                     "--shard: expected I/N with 0 <= I < N (e.g. 0/4), got '" + text + "'");
   };
   if (slash == std::string::npos) return bad();
   const auto i = parseInteger(text.substr(0, slash));
@@ -113,7 +113,8 @@ Result<Shard> parseShard(const std::string& text) {
 Result<std::vector<Mode>> parseModeList(const std::string& text) {
   std::vector<Mode> modes;
   for (const std::string& name : splitList(text)) {
-    if (name.empty()) return makeError(ErrorKind::Invalid, "--modes: empty mode name in '" + text + "'");
+    if (name.empty())
+      return makeError(ErrorKind::Invalid, "--modes: empty mode name in '" + text + "'");
     auto m = parseMode(name);
     if (!m.ok()) return makeError(ErrorKind::Invalid, "--modes: " + m.error().message);
     if (std::find(modes.begin(), modes.end(), *m) != modes.end()) {
@@ -130,7 +131,8 @@ Result<std::vector<int>> parseHypothesisList(const std::string& text) {
     const auto v = parseInteger(item);
     if (!v || *v < 1 || *v > static_cast<long long>(kMaxHypotheses)) {
       return makeError(ErrorKind::Invalid, "--hypotheses: expected counts between 1 and " +
-                                               std::to_string(kMaxHypotheses) + ", got '" + item + "'");
+                                               std::to_string(kMaxHypotheses) + ", got '" + item +
+                                               "'");
     }
     if (std::find(counts.begin(), counts.end(), *v) != counts.end()) {
       return makeError(ErrorKind::Invalid, "--hypotheses: " + item + " is listed twice");
@@ -177,8 +179,8 @@ Result<BenchResults> runBenchmark(const std::filesystem::path& dataset, const Be
   if (!index.ok()) return index.error();
   const BenchSettings& settings = options.settings;
   if (settings.modes.empty()) return makeError(ErrorKind::Invalid, "benchmark: no modes to run");
-  if (settings.hypotheses.empty() &&
-      std::any_of(settings.modes.begin(), settings.modes.end(), [](Mode m) { return m != Mode::SH; })) {
+  if (settings.hypotheses.empty() && std::any_of(settings.modes.begin(), settings.modes.end(),
+                                                 [](Mode m) { return m != Mode::SH; })) {
     return makeError(ErrorKind::Invalid, "benchmark: no hypothesis counts to run");
   }
   if (options.shard.count == 0 || options.shard.index >= options.shard.count) {

@@ -146,7 +146,9 @@ Result<BenchResults> mergeResults(const std::vector<BenchResults>& parts) {
   }
   sortRuns(out.runs, out.settings);
   std::sort(out.sources.begin(), out.sources.end(),
-            [](const RunEnvironment& a, const RunEnvironment& b) { return a.shard.index < b.shard.index; });
+            [](const RunEnvironment& a, const RunEnvironment& b) {
+              return a.shard.index < b.shard.index;
+            });
   return out;
 }
 
