@@ -206,6 +206,16 @@ TEST(BenchJson, RoundTripIsExact) {
   EXPECT_EQ(benchJson(*back), benchJson(r));
 }
 
+TEST(BenchJson, BytesThatAreNotUtf8AreReplacedNotThrown) {
+  BenchResults r = handMade();
+  r.runs[2].error = "cannot open maps/\xff\xfe.png";
+  std::string text;
+  ASSERT_NO_THROW(text = benchJson(r));
+  auto back = parseBenchJson(text, "x.json");
+  ASSERT_TRUE(back.ok()) << back.error().message;
+  EXPECT_EQ(back->runs[2].error.rfind("cannot open maps/", 0), 0u);
+}
+
 TEST(BenchJson, BadFilesGiveErrorsNamingFileAndField) {
   const std::string good = benchJson(handMade());
   auto edit = [&](const std::function<void(nlohmann::json&)>& f) {

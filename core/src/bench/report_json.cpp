@@ -271,7 +271,8 @@ std::string benchJson(const BenchResults& results) {
                        {"expansions", sampleJson(g.expansions)},
                        {"reroutes", sampleJson(g.reroutes)}});
   }
-  return j.dump(1) + "\n";
+  // File names and messages may hold bytes that are not UTF-8: replace them, never throw.
+  return j.dump(1, ' ', false, ojson::error_handler_t::replace) + "\n";
 }
 
 Result<BenchResults> parseBenchJson(const std::string& text, const std::string& source) {

@@ -7,6 +7,7 @@
 #include <chrono>
 #include <mutex>
 #include <set>
+#include <stdexcept>
 #include <thread>
 
 #include "hyposcope/benchmark.hpp"
@@ -164,8 +165,16 @@ std::vector<RunRecord> runProblem(const Result<Problem>& problem, std::size_t pr
   for (Mode mode : settings.modes) {
     for (int h : hypothesisCountsFor(mode, settings)) {
       RunRecord r = baseRecord(problemIndex, problemId, name, mode, h);
-      r = problem.ok() ? planOnce(*problem, std::move(r), settings)
-                       : errorRecord(std::move(r), problem.error().describe());
+      if (!problem.ok()) {
+        r = errorRecord(std::move(r), problem.error().describe());
+      } else {
+        // A planner exception is a bug, but one problem must not cost the whole benchmark.
+        try {
+          r = planOnce(*problem, r, settings);
+        } catch (const std::exception& e) {
+          r = errorRecord(std::move(r), problemId + ": the planner threw: " + e.what());
+        }
+      }
       if (onRun) onRun(r);
       out.push_back(std::move(r));
     }
