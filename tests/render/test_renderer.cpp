@@ -296,6 +296,40 @@ TEST_F(RendererTest, LineBuffersAreBuiltOncePerLayerContentAndSurviveViewChanges
   EXPECT_EQ(renderer_->lastStats().lineBuffersReused, 3u);
 }
 
+// A snapshot of another step is a new scene with new layers: their records go into the buffers
+// of the layers that left, and the picture is the one a fresh renderer draws.
+TEST_F(RendererTest, NewLayersReuseTheBuffersOfLayersThatLeft) {
+  auto fan = [](int n, double phase) {
+    Scene s;
+    Panel p;
+    p.region = Bounds2{-6, -6, 6, 6};
+    PolylineLayer l;
+    l.style = {{20, 40, 160, 200}, 1.5f, std::nullopt};
+    for (int k = 0; k < n; ++k) {
+      const double a = phase + 2 * std::numbers::pi * k / n;
+      l.addPolyline(std::vector<Point2>{{0, 0}, {2 * std::cos(a), 2 * std::sin(a)}, {5 * std::cos(a + 0.3), 5 * std::sin(a + 0.3)}});
+    }
+    p.layers.push_back({"expansions", true, std::move(l)});
+    s.panels.push_back(std::move(p));
+    return s;
+  };
+  ASSERT_TRUE(renderer_->render(fan(100, 0.0), 160, 160).ok());
+  EXPECT_EQ(renderer_->lastStats().lineBuffersRecycled, 0u);
+  const Scene next = fan(80, 0.05);  // fewer segments: fits the old buffer
+  const RgbaImage img = render(next, 160, 160);
+  EXPECT_EQ(renderer_->lastStats().lineBuffersBuilt, 1u);
+  EXPECT_EQ(renderer_->lastStats().lineBuffersRecycled, 1u);
+  auto fresh = OffscreenRenderer::create();
+  ASSERT_TRUE(fresh.ok());
+  auto expected = fresh->render(next, 160, 160);
+  ASSERT_TRUE(expected.ok());
+  EXPECT_EQ(fresh->lastStats().lineBuffersRecycled, 0u);
+  EXPECT_EQ(img.pixels, expected->pixels) << "stale records from the old buffer must not show";
+  // Much more content than the spare holds: a new buffer.
+  ASSERT_TRUE(renderer_->render(fan(400, 0.1), 160, 160).ok());
+  EXPECT_EQ(renderer_->lastStats().lineBuffersRecycled, 0u);
+}
+
 // A style change is not new content, but must show: colour and width come from the style at draw
 // time, not from the cached buffer.
 TEST_F(RendererTest, CachedLayersFollowStyleChanges) {
@@ -375,6 +409,50 @@ TEST(LineTechniques, CoverageAddsUpToTheSegmentsAreaAtEveryAngle) {
                                               << ", offset " << offset;
         }
       }
+    }
+  }
+}
+
+// A curve sampled every few pixels, translucent or opaque: along its middle every pixel has the
+// same colour. Square caps at the joints would overlap (darker dots where translucent), butt ends
+// with antialiased edges would each cover a joint pixel in part (lighter seams); mitres split the
+// joint pixels between the two segments.
+TEST(LineTechniques, PolylineJointsLeaveNoDotsOrSeams) {
+  for (LineTechnique tech : {LineTechnique::Auto, LineTechnique::Quads}) {
+    OffscreenOptions o;
+    o.renderer.lines = tech;
+    auto r = OffscreenRenderer::create(o);
+    if (!r) GTEST_SKIP() << "EGL/OpenGL unavailable: " << r.error().describe();
+    for (std::uint8_t alpha : {std::uint8_t{110}, std::uint8_t{255}}) {
+      Scene s;
+      Panel p;
+      p.region = Bounds2{0, 0, 200, 200};
+      p.scaleBar = false;
+      PolylineLayer arc;
+      arc.style = {{0, 0, 0, alpha}, 3.0f, std::nullopt};
+      std::vector<Point2> pts;
+      for (int k = 0; k <= 40; ++k) {  // radius 80 px, a point every 3.1 px, turning 2.2 degrees each
+        const double a = 0.2 + 1.2 * k / 40.0;
+        pts.push_back({20 + 80 * std::cos(a), 20 + 80 * std::sin(a)});
+      }
+      arc.addPolyline(pts);
+      p.layers.push_back({"arc", true, arc});
+      s.panels.push_back(p);
+      s.layout.marginPx = 0;
+      auto img = r->render(s, 200, 200);  // 1 px per metre
+      ASSERT_TRUE(img.ok());
+      const ViewTransform t = layoutPanels(s, 200, 200)[0].transform;
+      int lo = 255, hi = 0;
+      for (int k = 0; k <= 400; ++k) {  // the pixel under the arc's centre line, 0.3 px apart
+        const double a = 0.25 + 1.1 * k / 400.0;
+        const auto px = t.toPixel(20 + 80 * std::cos(a), 20 + 80 * std::sin(a));
+        const int g = pixel(*img, px[0], px[1]).g;
+        lo = std::min(lo, g);
+        hi = std::max(hi, g);
+      }
+      const int expected = 255 - alpha;  // full coverage in the middle of a 3-px line
+      EXPECT_NEAR(lo, expected, 4) << "alpha " << int(alpha);
+      EXPECT_NEAR(hi, expected, 4) << "alpha " << int(alpha);
     }
   }
 }

@@ -11,7 +11,7 @@ namespace hyposcope::render {
 void appendSegment(std::array<double, 2> a, std::array<double, 2> b, float widthPx, Rgba color,
                    std::vector<SegmentRecord>& out) {
   out.push_back({static_cast<float>(a[0]), static_cast<float>(a[1]), static_cast<float>(b[0]), static_cast<float>(b[1]),
-                 0.0f, kCapStart + kCapEnd, std::max(widthPx, 1.0f) / 2.0f, rgba8(color)});
+                 0.0f, kCapJoin, kCapJoin, std::max(widthPx, 1.0f) / 2.0f, rgba8(color)});
 }
 
 Point2 recordOrigin(const PolylineLayer& layer) {
@@ -26,7 +26,7 @@ Point2 recordOrigin(const PolylineLayer& layer) {
 }
 
 std::size_t writePolylineRecords(const PolylineLayer& layer, Point2 origin, SegmentRecord* out) {
-  constexpr double kSharpTurnCos = 0.9;  // about 25 degrees
+  constexpr double kMitreCos = 0.1;  // turns of up to ~84 degrees join with a mitre
   const float hw = std::max(layer.style.widthPx, 1.0f) / 2.0f;
   SegmentRecord* o = out;
   const std::size_t polylines = layer.polylineCount();
@@ -43,24 +43,22 @@ std::size_t writePolylineRecords(const PolylineLayer& layer, Point2 origin, Segm
       const double dx = p[k].x - p[k - 1].x, dy = p[k].y - p[k - 1].y;
       const double len2 = dx * dx + dy * dy;
       if (len2 <= 0.0) continue;
-      float caps = 0.0f;
+      float startJoin = kCapJoin;
       double len = 0.0, ux = 0.0, uy = 0.0;
-      if (n == 2) {  // the common case of single segments needs no direction
-        caps = kCapStart;
-      } else {
+      if (n > 2) {  // single segments (the common case in search trees) need no direction
         len = std::sqrt(len2);
         ux = dx / len, uy = dy / len;
-        if (o == first) {
-          caps = kCapStart;
-        } else if (prevUx * ux + prevUy * uy < kSharpTurnCos) {
-          caps = kCapStart;
-          o[-1].caps += kCapEnd;
-          o[-2].caps += kCapEnd;
+        if (o != first) {
+          const double c = prevUx * ux + prevUy * uy;
+          if (c > kMitreCos) {
+            startJoin = static_cast<float>((prevUx * uy - prevUy * ux) / (1.0 + c));  // tan(turn / 2)
+            o[-1].endJoin = o[-2].endJoin = startJoin;
+          }
         }
       }
       const SegmentRecord r{static_cast<float>(p[k - 1].x - origin.x), static_cast<float>(p[k - 1].y - origin.y),
                             static_cast<float>(p[k].x - origin.x),     static_cast<float>(p[k].y - origin.y),
-                            static_cast<float>(dist), caps, hw, col};
+                            static_cast<float>(dist), startJoin, kCapJoin, hw, col};
       o[0] = r;
       o[1] = r;
       o += 2;
@@ -69,13 +67,10 @@ std::size_t writePolylineRecords(const PolylineLayer& layer, Point2 origin, Segm
     }
     if (o == first) {  // every point the same: one capped dot
       const float x = static_cast<float>(p[0].x - origin.x), y = static_cast<float>(p[0].y - origin.y);
-      const SegmentRecord r{x, y, x, y, 0.0f, kCapStart + kCapEnd, hw, col};
+      const SegmentRecord r{x, y, x, y, 0.0f, kCapJoin, kCapJoin, hw, col};
       o[0] = r;
       o[1] = r;
       o += 2;
-    } else {
-      o[-1].caps += kCapEnd;
-      o[-2].caps += kCapEnd;
     }
   }
   return static_cast<std::size_t>(o - out) / 2;

@@ -20,20 +20,27 @@ using Rgba8 = std::array<std::uint8_t, 4>;
 // origin for a cached polyline layer (the pixel transform is a uniform, so panning or zooming
 // reuses the GPU buffer), pixels for the per-frame overlay. The fragment shader computes each
 // pixel's coverage of the segment's rectangle analytically (shaders.cpp): antialiased, no MSAA.
+//
+// Each end is either a square cap (kCapJoin: the segment goes on for half its width, with an
+// antialiased edge) or a mitre joint with the neighbouring segment of its polyline: tan of half
+// the turn angle there, counter-clockwise positive in the records' frame. At a joint the two
+// segments split the pixels along the bisector of their directions, each pixel going to exactly
+// one of them, so an opaque or translucent curve is drawn as one shape: no seams where two
+// antialiased ends would each cover a pixel in part, no darker dots where two caps would overlap.
 struct SegmentRecord {
   float x0, y0, x1, y1;
   float dist0;      // polyline length before this segment, for the dash phase
-  float caps;       // kCapStart | kCapEnd: a square cap of half the width at that end, else butt
+  float startJoin;  // kCapJoin, or tan(turn / 2) at the joint with the previous segment
+  float endJoin;    // kCapJoin, or tan(turn / 2) at the joint with the next segment
   float halfWidth;  // pixels (per record for the overlay; a constant attribute for cached layers)
   Rgba8 color;
 };
-static_assert(sizeof(SegmentRecord) == 32);
-inline constexpr float kCapStart = 1.0f, kCapEnd = 2.0f;
+static_assert(sizeof(SegmentRecord) == 36);
+inline constexpr float kCapJoin = 1000.0f;
 
 // Records of every polyline of a layer, relative to origin, in world units. Polyline ends get
-// square caps; inside a polyline, a joint gets caps on both sides only where it turns by more
-// than ~25 degrees (so corners stay filled), and butt ends elsewhere, so translucent curves do not
-// darken at every sample point where square caps would overlap. Zero-length segments are dropped
+// square caps; a joint inside a polyline is a mitre when it turns by less than ~84 degrees, and
+// two square caps at sharper turns (a mitre would spike). Zero-length segments are dropped
 // unless a polyline has nothing else (then one capped dot). Colours: the per-polyline colour when
 // the layer has them, else style.color (the renderer passes a constant then).
 //

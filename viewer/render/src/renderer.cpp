@@ -32,8 +32,17 @@ struct CachedLines {
   std::uint64_t contentId = 0;
   Point2 origin;
   GLuint buffer = 0;
+  std::size_t bytes = 0;  // the buffer's size
   std::size_t count = 0;
   bool used = false;
+};
+
+// A buffer of a layer that left the scene, kept until the end of the frame for a new layer to
+// reuse: refilling existing storage costs no allocation, whereas a fresh 64 MB buffer (a million
+// segments) costs its page faults and zero-fill, ~200 ms on this VM.
+struct SpareBuffer {
+  GLuint buffer = 0;
+  std::size_t bytes = 0;
 };
 
 class Stopwatch {
@@ -95,6 +104,7 @@ struct Renderer::Impl {
   GLuint fontTexture = 0;
   std::vector<CachedTexture> textures;
   std::vector<CachedLines> lineCache;
+  std::vector<SpareBuffer> spareBuffers;
   // Scratch arrays, reused across layers and frames.
   std::vector<SegmentRecord> segs;  // pixel-space overlay segments
   std::vector<SegmentRecord> segsTwice;  // the same, each record twice (the layout drawRecords reads)
@@ -112,10 +122,13 @@ struct Renderer::Impl {
     if (fontTexture) glDeleteTextures(1, &fontTexture);
     for (const CachedTexture& t : textures) glDeleteTextures(1, &t.texture);
     for (const CachedLines& c : lineCache) glDeleteBuffers(1, &c.buffer);
+    for (const SpareBuffer& b : spareBuffers) glDeleteBuffers(1, &b.buffer);
   }
 
   Result<void> init();
   Result<GLuint> texture(const ImageLayer& l);
+  // Before drawing: line buffers of layers the scene no longer has become spares.
+  void retireLineBuffers(const Scene& scene);
   const CachedLines& cachedLines(const PolylineLayer& l);
   void setFramebuffer(float w, float h);
   // Draws count records from buffer. constColor / constHalfWidth replace the records' own
@@ -267,13 +280,27 @@ const CachedLines& Renderer::Impl::cachedLines(const PolylineLayer& l) {
   c.contentId = l.contentId();
   c.used = true;
   const std::size_t capacity = 2 * l.segmentCount();
-  glGenBuffers(1, &c.buffer);
-  glBindBuffer(GL_ARRAY_BUFFER, c.buffer);
-  glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(capacity * sizeof(SegmentRecord)), nullptr, GL_STATIC_DRAW);
-  // Written straight into the buffer's storage: no scratch copy of a million records.
-  void* mem = capacity ? glMapBufferRange(GL_ARRAY_BUFFER, 0, static_cast<GLsizeiptr>(capacity * sizeof(SegmentRecord)),
-                                          GL_MAP_WRITE_BIT | GL_MAP_INVALIDATE_BUFFER_BIT)
-                       : nullptr;
+  const std::size_t bytes = capacity * sizeof(SegmentRecord);
+  // The smallest spare that is big enough and not more than twice the size, else a new buffer.
+  auto spare = spareBuffers.end();
+  for (auto it = spareBuffers.begin(); it != spareBuffers.end(); ++it) {
+    if (it->bytes >= bytes && it->bytes <= 2 * bytes + 65536 && (spare == spareBuffers.end() || it->bytes < spare->bytes)) spare = it;
+  }
+  if (spare != spareBuffers.end()) {
+    c.buffer = spare->buffer;
+    c.bytes = spare->bytes;
+    spareBuffers.erase(spare);
+    glBindBuffer(GL_ARRAY_BUFFER, c.buffer);
+    ++stats.lineBuffersRecycled;
+  } else {
+    glGenBuffers(1, &c.buffer);
+    glBindBuffer(GL_ARRAY_BUFFER, c.buffer);
+    glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(bytes), nullptr, GL_STATIC_DRAW);
+    c.bytes = bytes;
+  }
+  // Written straight into the buffer's storage: no scratch copy of a million records. (No
+  // invalidate flag: the driver then maps the storage it has instead of allocating another.)
+  void* mem = capacity ? glMapBufferRange(GL_ARRAY_BUFFER, 0, static_cast<GLsizeiptr>(bytes), GL_MAP_WRITE_BIT) : nullptr;
   if (mem) {
     const Stopwatch build;
     c.origin = recordOrigin(l);
@@ -284,6 +311,23 @@ const CachedLines& Renderer::Impl::cachedLines(const PolylineLayer& l) {
   ++stats.lineBuffersBuilt;
   lineCache.push_back(c);
   return lineCache.back();
+}
+
+void Renderer::Impl::retireLineBuffers(const Scene& scene) {
+  for (CachedLines& c : lineCache) c.used = false;
+  for (const Panel& panel : scene.panels) {
+    for (const Layer& layer : panel.layers) {
+      const auto* l = std::get_if<PolylineLayer>(&layer.content);
+      if (!l || !layer.visible) continue;
+      for (CachedLines& c : lineCache) c.used |= c.contentId == l->contentId();
+    }
+  }
+  for (std::size_t i = lineCache.size(); i-- > 0;) {
+    if (lineCache[i].used) continue;
+    spareBuffers.push_back({lineCache[i].buffer, lineCache[i].bytes});
+    lineCache.erase(lineCache.begin() + static_cast<std::ptrdiff_t>(i));
+  }
+  for (CachedLines& c : lineCache) c.used = false;  // set again as layers are drawn
 }
 
 void Renderer::Impl::setFramebuffer(float w, float h) {
@@ -314,7 +358,7 @@ void Renderer::Impl::drawRecords(GLuint buffer, std::size_t count, std::array<do
   const bool perVertex = wide;
   const GLsizei stride = (perVertex ? 1 : 2) * static_cast<GLsizei>(sizeof(SegmentRecord));
   floatAttrib(0, 4, stride, offsetof(SegmentRecord, x0), !perVertex);
-  floatAttrib(1, 2, stride, offsetof(SegmentRecord, dist0), !perVertex);
+  floatAttrib(1, 3, stride, offsetof(SegmentRecord, dist0), !perVertex);
   // A disabled array reads the current generic attribute value: one value for the whole draw.
   if (constHalfWidth) {
     glDisableVertexAttribArray(2);
@@ -524,7 +568,7 @@ Result<void> Renderer::draw(const Scene& scene, FramebufferSize size) {
   glClear(GL_COLOR_BUFFER_BIT);
   d.setFramebuffer(static_cast<float>(size.width), static_cast<float>(size.height));
   for (CachedTexture& t : d.textures) t.used = false;
-  for (CachedLines& c : d.lineCache) c.used = false;
+  d.retireLineBuffers(scene);
 
   const auto layouts = layoutPanels(scene, size.width, size.height);
   Result<void> result;
@@ -547,11 +591,13 @@ Result<void> Renderer::draw(const Scene& scene, FramebufferSize size) {
   glBindVertexArray(0);
   glUseProgram(0);
 
-  for (std::size_t i = d.lineCache.size(); i-- > 0;) {
+  for (std::size_t i = d.lineCache.size(); i-- > 0;) {  // not drawn after all (an error)
     if (d.lineCache[i].used) continue;
     glDeleteBuffers(1, &d.lineCache[i].buffer);
     d.lineCache.erase(d.lineCache.begin() + static_cast<std::ptrdiff_t>(i));
   }
+  for (const SpareBuffer& b : d.spareBuffers) glDeleteBuffers(1, &b.buffer);  // no memory kept idle
+  d.spareBuffers.clear();
   for (std::size_t i = d.textures.size(); i-- > 0;) {
     if (d.textures[i].used) continue;
     glDeleteTextures(1, &d.textures[i].texture);

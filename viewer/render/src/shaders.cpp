@@ -17,53 +17,60 @@ namespace hyposcope::render {
 // as an instanced triangle strip (HS_QUADS defined, for drivers without wide lines).
 //
 // The fragment shader computes the exact fraction of its pixel (a unit square) that lies inside
-// the segment's infinite strip of width 2 hw, times the fraction between its two (capped) ends,
-// and blends with that alpha: smooth edges with no MSAA. Projected on a direction with absolute
-// components (M, m), M >= m, a pixel spreads over a trapezoid of support s = M + m (1 along the
-// axes, sqrt(2) on the diagonals); pixelCdf integrates it. Because the exact coverages of the
-// pixels tiling the plane add up to the strip's area, a line's ink per unit length is the same at
-// every angle and sub-pixel offset (a box filter of width 1 would make a 1-px line at 45 degrees
-// ripple by +-10 % along its length).
+// the segment's infinite strip of width 2 hw, times the fraction between its ends, and blends
+// with that alpha: smooth edges with no MSAA. Projected on a direction with absolute components
+// (M, m), M >= m, a pixel spreads over a trapezoid of support s = M + m (1 along the axes,
+// sqrt(2) on the diagonals); pixelCdf integrates it. Because the exact coverages of the pixels
+// tiling the plane add up to the strip's area, a line's ink per unit length is the same at every
+// angle and sub-pixel offset (a box filter of width 1 would make a 1-px line at 45 degrees
+// ripple by +-10 % along its length). A square cap ends the segment hw past its end point, with
+// the same antialiased edge; at a mitre joint a pixel belongs to this segment when its centre
+// lies on this side of the bisector (no antialiasing needed inside a polyline).
 //
-// Footprint: coverage is non-zero up to hw + s/2 across the line and cap + s/2 past its ends.
-// GL rasterises an aliased wide line as a parallelogram cut along its major axis, whose extent
-// across the line is (width/2) M; the renderer sets glLineWidth to 2 sqrt(2) hw + 2 for the
-// widest record (enough up to 45 degrees), and the shader lengthens each end by what the slanted
-// cut loses, (hw + s/2) m/M, plus half a pixel for the rasteriser's end rule.
+// Footprint: coverage is non-zero up to r = hw + s/2 across the line, r past a capped end, and
+// r |tan(turn / 2)| past a mitred one. GL rasterises an aliased wide line as a parallelogram cut
+// along its major axis, whose extent across the line is (width/2) M; the renderer sets
+// glLineWidth to 2 sqrt(2) hw + 2 for the widest record (enough up to 45 degrees), and the shader
+// lengthens each end by what the slanted cut loses, r m/M, plus half a pixel for the
+// rasteriser's end rule.
 const char* const kLineBody = HS_PIXEL_TO_NDC R"(
 uniform vec2 uOrigin;  // pixel position of the records' origin
 uniform vec2 uScale;   // pixels per record unit in x and y (y < 0 for world units)
-layout(location = 0) in vec4 aEnds;      // x0, y0, x1, y1 relative to the origin
-layout(location = 1) in vec2 aDistCaps;  // dash phase at (x0, y0) in record units; cap bits
+layout(location = 0) in vec4 aEnds;   // x0, y0, x1, y1 relative to the origin
+layout(location = 1) in vec3 aJoins;  // dash phase at (x0, y0) in record units; start, end joins
 layout(location = 2) in float aHalfWidth;  // pixels
 layout(location = 3) in vec4 aColor;
 out vec4 vLine;    // start (px) and unit direction: the same at every vertex, so interpolation keeps them
-out vec4 vParams;  // length (px), half width, cap length at the start, at the end
+out vec4 vParams;  // length (px), half width, start join, end join (tan(turn / 2) in pixels' frame, or a cap)
 out float vDist;   // dash phase at the start (px)
 out vec4 vColor;
+const float kCap = 500.0;  // a join at least this large is a square cap (kCapJoin = 1000)
 void main() {
   vec2 a = uOrigin + aEnds.xy * uScale;
   vec2 b = uOrigin + aEnds.zw * uScale;
   vec2 d = b - a;
   float len = length(d);
   vec2 u = len > 1e-4 ? d / len : vec2(1.0, 0.0);
-  int caps = int(aDistCaps.y + 0.5);
   float hw = aHalfWidth;
-  float capA = (caps & 1) != 0 ? hw : 0.0;
-  float capB = (caps & 2) != 0 ? hw : 0.0;
   float bigger = max(abs(u.x), abs(u.y)), smaller = min(abs(u.x), abs(u.y));
-  float halfSpread = 0.5 * (bigger + smaller);  // half the pixel's projected extent
+  float r = hw + 0.5 * (bigger + smaller);
+  // Joins were measured in the records' frame; a mirroring transform (world y up -> pixels y
+  // down) turns them the other way.
+  float mirror = sign(uScale.x * uScale.y);
+  vec2 joins = vec2(abs(aJoins.y) >= kCap ? kCap : aJoins.y * mirror, abs(aJoins.z) >= kCap ? kCap : aJoins.z * mirror);
+  float extA = joins.x >= kCap ? r : r * abs(joins.x);
+  float extB = joins.y >= kCap ? r : r * abs(joins.y);
 #ifdef HS_QUADS
-  vec2 n = vec2(-u.y, u.x) * (hw + halfSpread);
-  vec2 p = gl_VertexID < 2 ? a - u * (capA + halfSpread) : b + u * (capB + halfSpread);
+  vec2 n = vec2(-u.y, u.x) * r;
+  vec2 p = gl_VertexID < 2 ? a - u * extA : b + u * extB;
   p += (gl_VertexID & 1) == 0 ? -n : n;
 #else
-  float e = halfSpread + (hw + halfSpread) * smaller / bigger + 0.5;
-  vec2 p = (gl_VertexID & 1) == 0 ? a - u * (capA + e) : b + u * (capB + e);
+  float slant = r * smaller / bigger + 0.5;
+  vec2 p = (gl_VertexID & 1) == 0 ? a - u * (extA + slant) : b + u * (extB + slant);
 #endif
   vLine = vec4(a, u);
-  vParams = vec4(len, hw, capA, capB);
-  vDist = aDistCaps.x * abs(uScale.x);
+  vParams = vec4(len, hw, joins);
+  vDist = aJoins.x * abs(uScale.x);
   vColor = aColor;
   gl_Position = toNdc(p);
 }
@@ -77,6 +84,7 @@ in vec4 vParams;
 in float vDist;
 in vec4 vColor;
 out vec4 fragColor;
+const float kCap = 500.0;
 // The fraction of the pixel below x, measured from its centre along a direction with absolute
 // components (big, small): the integral of a trapezoid of support big + small.
 float pixelCdf(float x, float big, float small) {
@@ -91,11 +99,15 @@ void main() {
   vec2 q = p - vLine.xy;
   vec2 u = vLine.zw;
   float along = dot(q, u);
-  float across = abs(u.x * q.y - u.y * q.x);
+  float side = u.x * q.y - u.y * q.x;  // signed distance from the centre line
   float big = max(abs(u.x), abs(u.y)), small = max(min(abs(u.x), abs(u.y)), 1e-3);
-  float hw = vParams.y;
-  float coverage = (pixelCdf(hw - across, big, small) - pixelCdf(-hw - across, big, small)) *
-                   (pixelCdf(along + vParams.z, big, small) - pixelCdf(along - vParams.x - vParams.w, big, small));
+  float len = vParams.x, hw = vParams.y;
+  float across = pixelCdf(hw - abs(side), big, small) - pixelCdf(-hw - abs(side), big, small);
+  // The parts of the pixel past the start and before the end.
+  float pastStart = vParams.z >= kCap ? pixelCdf(along + hw, big, small) : float(along - side * vParams.z >= 0.0);
+  float beforeEnd = vParams.w >= kCap ? 1.0 - pixelCdf(along - len - hw, big, small)
+                                      : float(along - len + side * vParams.w < 0.0);
+  float coverage = across * max(pastStart + beforeEnd - 1.0, 0.0);
   float phase = vDist + along;  // distance along the polyline; a start cap (phase < 0) is on
   if (uDash.x > 0.0 && phase > 0.0) {  // this dash's and the next dash's share of the pixel
     float period = uDash.x + uDash.y, f = mod(phase, period);

@@ -53,6 +53,7 @@ struct DrawStats {
   std::size_t textureUploads = 0;  // maps colourised and uploaded (cached maps cost nothing)
   std::size_t lineBuffersBuilt = 0;   // polyline layers turned into GPU buffers in this draw
   std::size_t lineBuffersReused = 0;  // polyline layers drawn from a buffer an earlier draw built
+  std::size_t lineBuffersRecycled = 0;  // of those built: into the buffer of a layer that left
   double buildMs = 0.0;  // CPU time building segment records, markers, polygons and labels
 };
 
