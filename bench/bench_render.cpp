@@ -1,12 +1,19 @@
 // Off-screen rendering benchmark (EGL + Mesa llvmpipe when there is no GPU). Measures, side by
-// side in one run and as medians of N runs:
-//   - a 1024x1024 snapshot of a typical scene (480x480 cost map, ~20k expansion segments,
-//     a solution, markers, legend), with the map texture already cached (the viewer/server case)
-//     and the first render that colourises and uploads the map;
-//   - a 1024x1024 render of one million line segments;
-//   - PNG encoding of the 1024x1024 snapshot, and writing the scene as SVG.
-// Usage: bench_render [--repeat N] [--samples S] [--out DIR]
-//   S: MSAA samples wanted (default 4; 0 = none); DIR gets the PNGs (default /tmp)
+// side in one run and as medians of N runs, at 1024x1024:
+//   - a typical synthetic scene (480x480 cost map, 20k expansion segments, a solution, markers,
+//     legend) with the map texture already cached;
+//   - a real trace: the demo problem planned in GEGRH, its final state through buildScene;
+//   - one million line segments;
+//   - PNG encoding of the typical snapshot, and writing the scene as SVG.
+// Each scene is timed twice: "new scene" builds the Scene again before every render (outside the
+// timing), so the renderer meets new polyline layers and must build and upload their segments:
+// the case of a snapshot of another trace step. "same scene" draws one Scene again and again: the
+// viewer's case, where the segment buffers cached per layer are reused. It also prints where the
+// time of the median run went: CPU geometry (segment records, markers); GL submission (on
+// llvmpipe: vertex shading and binning, which rasteriser threads overlap, plus any wait for them
+// when its bins are full); the wait for the rest of the rasterisation; MSAA resolve; readback.
+// Usage: bench_render [--repeat N] [--samples S] [--lines auto|quads] [--out DIR]
+//   S: MSAA samples wanted (default: OffscreenOptions' default; 0 = none); DIR gets the PNGs
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -111,45 +118,72 @@ Scene typicalScene(std::shared_ptr<const CostMap> map, std::size_t segments) {
   return s;
 }
 
-double medianMs(int n, const std::function<void()>& f) {
-  std::vector<double> t;
+struct Timed {
+  double ms = 0.0;  // median wall time of f
+  render::RenderTimings split;  // of the median run
+  render::DrawStats stats;        // of the median run
+};
+
+// Median of n runs of f, each after an untimed setup().
+Timed medianMs(int n, const std::function<void()>& setup, const std::function<void()>& f,
+               const render::OffscreenRenderer* r = nullptr) {
+  std::vector<Timed> t;
   for (int i = 0; i < n; ++i) {
+    if (setup) setup();
     const auto a = std::chrono::steady_clock::now();
     f();
-    t.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - a).count());
+    Timed x;
+    x.ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - a).count();
+    if (r) {
+      x.split = r->lastTimings();
+      x.stats = r->lastStats();
+    }
+    t.push_back(x);
   }
-  std::sort(t.begin(), t.end());
+  std::sort(t.begin(), t.end(), [](const Timed& p, const Timed& q) { return p.ms < q.ms; });
   return t[t.size() / 2];
+}
+
+void printSplit(const char* what, const Timed& t) {
+  std::printf("  %-24s: geometry %6.1f | submit %6.1f | raster %7.1f | resolve %5.1f | readback %5.1f ms"
+              " | line buffers built %zu (recycled %zu), reused %zu\n",
+              what, t.stats.buildMs, t.split.drawMs - t.stats.buildMs, t.split.rasterMs, t.split.resolveMs,
+              t.split.readbackMs, t.stats.lineBuffersBuilt, t.stats.lineBuffersRecycled, t.stats.lineBuffersReused);
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
   int repeat = 9;
-  int samples = 4;
+  render::OffscreenOptions options;
   std::filesystem::path out = "/tmp";
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     if (a == "--repeat" && i + 1 < argc) repeat = std::max(1, std::stoi(argv[++i]));
-    else if (a == "--samples" && i + 1 < argc) samples = std::stoi(argv[++i]);
-    else if (a == "--out" && i + 1 < argc) out = argv[++i];
-    else {
-      std::printf("Usage: bench_render [--repeat N] [--samples S] [--out DIR]\n");
+    else if (a == "--samples" && i + 1 < argc) options.samples = std::stoi(argv[++i]);
+    else if (a == "--lines" && i + 1 < argc) {
+      const std::string v = argv[++i];
+      options.renderer.lines = v == "quads" ? render::LineTechnique::Quads : render::LineTechnique::Auto;
+    } else if (a == "--out" && i + 1 < argc) {
+      out = argv[++i];
+    } else {
+      std::printf("Usage: bench_render [--repeat N] [--samples S] [--lines auto|quads] [--out DIR]\n");
       return a == "--help" ? 0 : 2;
     }
   }
   std::printf("%s\n", buildInfoString().c_str());
-  auto r = render::OffscreenRenderer::create({samples});
+  auto r = render::OffscreenRenderer::create(options);
   if (!r) {
     std::printf("bench_render: %s\n", r.error().describe().c_str());
     return 1;
   }
-  std::printf("%s | GL %s | %s | MSAA %d samples\n", r->context().description().c_str(), r->glInfo().version.c_str(),
-              r->glInfo().renderer.c_str(), r->samples());
+  const bool quads = options.renderer.lines == render::LineTechnique::Quads || r->glInfo().maxLineWidth < 3.0f;
+  std::printf("%s | GL %s | %s | MSAA %d samples | lines as %s\n", r->context().description().c_str(),
+              r->glInfo().version.c_str(), r->glInfo().renderer.c_str(), r->samples(), quads ? "quads" : "wide GL lines");
   constexpr int kSize = 1024;
   const auto map = typicalMap();
-  const Scene typical = typicalScene(map, 20000);
-  const Scene million = typicalScene(map, 1000000);
+  Scene typical = typicalScene(map, 20000);
+  Scene million;
   const std::size_t typicalSegs = std::get<PolylineLayer>(typical.panels[0].layers[1].content).segmentCount();
 
   RgbaImage img;
@@ -161,19 +195,21 @@ int main(int argc, char** argv) {
     }
     img = std::move(res).value();
   };
-  const double firstMs = medianMs(std::max(3, repeat / 3), [&] {
-    const Scene fresh = typicalScene(std::make_shared<const CostMap>(*map), 20000);  // a new map object: upload
-    renderInto(fresh);
-  });
+  const int fewer = std::max(3, repeat / 3);
+  Scene fresh;
+  const Timed first = medianMs(
+      fewer, [&] { fresh = typicalScene(std::make_shared<const CostMap>(*map), 20000); },  // a new map object: upload
+      [&] { renderInto(fresh); }, &*r);
   renderInto(typical);  // warm the texture cache
-  const double typicalMs = medianMs(repeat, [&] { renderInto(typical); });
+  const Timed typicalNew = medianMs(repeat, [&] { typical = typicalScene(map, 20000); }, [&] { renderInto(typical); }, &*r);
+  const Timed typicalSame = medianMs(repeat, nullptr, [&] { renderInto(typical); }, &*r);
   const RgbaImage typicalImg = img;
   std::vector<std::uint8_t> png;
-  const double encodeMs = medianMs(repeat, [&] { png = encodePng(typicalImg).value(); });
+  const Timed encode = medianMs(repeat, nullptr, [&] { png = encodePng(typicalImg).value(); });
   std::string svg;
-  const double svgMs = medianMs(std::max(3, repeat / 3), [&] { svg = writeSvg(typical, {kSize, kSize, true}).value(); });
-  renderInto(million);
-  const double millionMs = medianMs(std::max(3, repeat / 3), [&] { renderInto(million); });
+  const Timed svgT = medianMs(fewer, nullptr, [&] { svg = writeSvg(typical, {kSize, kSize, true}).value(); });
+  const Timed millionNew = medianMs(fewer, [&] { million = typicalScene(map, 1000000); }, [&] { renderInto(million); }, &*r);
+  const Timed millionSame = medianMs(fewer, nullptr, [&] { renderInto(million); }, &*r);
   const RgbaImage millionImg = img;
 
   // A real trace: the demo problem planned in GEGRH, its final state drawn by buildScene over the
@@ -194,25 +230,41 @@ int main(int argc, char** argv) {
   TraceViewOptions view;
   view.panels = {{{0}, ""}};
   Scene demo;
-  const double buildMs = medianMs(repeat, [&] { demo = buildScene(state, source, view).value(); });
+  const Timed build = medianMs(repeat, nullptr, [&] { demo = buildScene(state, source, view).value(); });
   const std::size_t demoSegs = std::get<PolylineLayer>(demo.panels[0].findLayer("expansions")->content).segmentCount();
-  renderInto(demo);
-  const double demoMs = medianMs(repeat, [&] { renderInto(demo); });
+  std::size_t demoMarkers = 0;
+  for (const Layer& l : demo.panels[0].layers)
+    if (const auto* p = std::get_if<PointLayer>(&l.content)) demoMarkers += p->markers.size();
+  renderInto(demo);  // the map texture
+  const Timed demoNew = medianMs(repeat, [&] { demo = buildScene(state, source, view).value(); }, [&] { renderInto(demo); }, &*r);
+  const Timed demoSame = medianMs(repeat, nullptr, [&] { renderInto(demo); }, &*r);
   const RgbaImage demoImg = img;
 
-  std::printf("\nmedians of %d runs (%dx%d)\n", repeat, kSize, kSize);
-  std::printf("  render typical (480x480 map, %zu segments), map cached : %8.2f ms\n", typicalSegs, typicalMs);
-  std::printf("  render typical, first time (colourise + upload map)     : %8.2f ms\n", firstMs);
-  std::printf("  render 1,000,000 segments                                : %8.2f ms\n", millionMs);
-  std::printf("  demo GEGRH trace, last step: buildScene (%zu events)     : %8.2f ms\n", trace.size(), buildMs);
-  std::printf("  demo GEGRH trace, last step: render (%zu segments)      : %8.2f ms\n", demoSegs, demoMs);
-  std::printf("  PNG encode of the typical snapshot (%zu bytes)          : %8.2f ms\n", png.size(), encodeMs);
-  std::printf("  SVG of the typical scene (%zu bytes)                    : %8.2f ms\n", svg.size(), svgMs);
+  std::printf("\nmedians of %d runs (%dx%d; 1M segments and first render: %d runs)\n", repeat, kSize, kSize, fewer);
+  auto line = [](const std::string& what, double ms) { std::printf("  %-70s: %8.2f ms\n", what.c_str(), ms); };
+  line("typical (480x480 map, " + std::to_string(typicalSegs) + " segments), map cached, new scene", typicalNew.ms);
+  line("typical, same scene redrawn", typicalSame.ms);
+  line("typical, first time (colourise + upload map)", first.ms);
+  line("1,000,000 segments, new scene", millionNew.ms);
+  line("1,000,000 segments, same scene redrawn", millionSame.ms);
+  line("demo GEGRH trace, last step: buildScene (" + std::to_string(trace.size()) + " events)", build.ms);
+  line("demo GEGRH trace, last step (" + std::to_string(demoSegs) + " segments, " + std::to_string(demoMarkers) +
+           " markers), new scene",
+       demoNew.ms);
+  line("demo GEGRH trace, last step, same scene redrawn", demoSame.ms);
+  line("PNG encode of the typical snapshot (" + std::to_string(png.size()) + " bytes)", encode.ms);
+  line("SVG of the typical scene (" + std::to_string(svg.size()) + " bytes)", svgT.ms);
+  std::printf("where the time goes (the median run)\n");
+  printSplit("typical, new scene", typicalNew);
+  printSplit("demo, new scene", demoNew);
+  printSplit("demo, same scene", demoSame);
+  printSplit("1M segments, new scene", millionNew);
+  printSplit("1M segments, same scene", millionSame);
   std::printf("ratios\n");
-  std::printf("  PNG encode / render typical      : %6.2f\n", encodeMs / typicalMs);
-  std::printf("  render 1M segments / typical     : %6.2f\n", millionMs / typicalMs);
-  std::printf("  first render / cached render     : %6.2f\n", firstMs / typicalMs);
-  std::printf("  snapshot (render + encode) rate  : %6.1f per second\n", 1000.0 / (typicalMs + encodeMs));
+  std::printf("  PNG encode / render typical      : %6.2f\n", encode.ms / typicalNew.ms);
+  std::printf("  render 1M segments / typical     : %6.2f\n", millionNew.ms / typicalNew.ms);
+  std::printf("  first render / new-scene render  : %6.2f\n", first.ms / typicalNew.ms);
+  std::printf("  demo snapshot (render + encode)  : %6.1f per second\n", 1000.0 / (demoNew.ms + encode.ms));
 
   std::filesystem::create_directories(out);
   const std::string tag = "_msaa" + std::to_string(r->samples());

@@ -38,8 +38,8 @@ struct CachedLines {
 };
 
 // A buffer of a layer that left the scene, kept until the end of the frame for a new layer to
-// reuse: refilling existing storage costs no allocation, whereas a fresh 64 MB buffer (a million
-// segments) costs its page faults and zero-fill, ~200 ms on this VM.
+// reuse: refilling existing storage costs no allocation, whereas with a fresh 72 MB buffer (a
+// million segments) a frame took ~200 ms longer on llvmpipe here (allocation, first touch).
 struct SpareBuffer {
   GLuint buffer = 0;
   std::size_t bytes = 0;
