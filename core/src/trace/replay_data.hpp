@@ -51,6 +51,18 @@ struct HypothesisRecord {
   HypothesisState state;
 };
 
+inline constexpr std::uint32_t kNoMutation = 0xFFFFFFFFu;  // no mutation recorded for a node
+
+// The status the engine would report: at the start of each ARA* iteration the engine moves
+// INCONS into OPEN and empties CLOSED (engine.cpp, Engine::run), which the replay does lazily.
+inline ReplayStatus derivedStatus(const NodeMutation& m, std::uint32_t iteration) {
+  if (m.iteration < iteration) {
+    if (m.status == ReplayStatus::Closed) return ReplayStatus::New;
+    if (m.status == ReplayStatus::Incons) return ReplayStatus::Open;
+  }
+  return m.status;
+}
+
 struct ReplayData {
   const Trace* trace = nullptr;
   ReplayOptions options;
