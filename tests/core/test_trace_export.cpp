@@ -10,6 +10,7 @@
 #include <set>
 #include <sstream>
 
+#include "cli_runner.hpp"
 #include "hyposcope/trace.hpp"
 #include "hyposcope/trace_file.hpp"
 #include "hyposcope/trace_json.hpp"
@@ -106,23 +107,9 @@ TEST(TraceExport, ChromeTraceHasATrackPerContext) {
 
 // ---- the CLI -------------------------------------------------------------------------------------
 
-struct CliRun {
-  int code = -1;
-  std::string out;
-};
+using testing::CliRun;
 
-CliRun cli(const std::string& args) {
-  const std::string cmd = std::string(HYPOSCOPE_CLI) + " " + args + " 2>/dev/null";
-  CliRun r;
-  FILE* p = ::popen(cmd.c_str(), "r");
-  if (!p) return r;
-  char buf[4096];
-  std::size_t n = 0;
-  while ((n = std::fread(buf, 1, sizeof buf, p)) > 0) r.out.append(buf, n);
-  const int status = ::pclose(p);
-  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
-}
+CliRun cli(const std::string& args) { return testing::runCli(args, "2>/dev/null"); }
 
 std::filesystem::path writeFile(const Trace& t, const std::string& name) {
   const auto path = tempTracePath(name);
