@@ -1,7 +1,11 @@
 // hyposcope gen: generate datasets of inconsistent map histories, from a simulated field or from a
 // map file taken as ground truth.
+#include <filesystem>
+#include <fstream>
 #include <iomanip>
 #include <iostream>
+#include <nlohmann/json.hpp>
+#include <set>
 #include <sstream>
 
 #include "args.hpp"
@@ -14,6 +18,7 @@ namespace {
 
 constexpr const char* kHelp = R"(Usage: hyposcope gen NAME [options]
        hyposcope gen --from-map FILE [--scen FILE.scen] [options]
+       hyposcope gen --config DIR/generator.json --out DIR [--only IDS]
 
 Generates a dataset of planning problems whose maps disagree the way successive perception
 outputs do (flickering detections, phantom obstacles, eroded and dilated outlines, drifting
@@ -38,10 +43,24 @@ Importers (the map is the ground truth; the perception model makes the successiv
   --limit N         at most N scenario problems (default 0 = all rows)
   --name NAME       dataset name, the prefix of every problem (default: the map file's stem)
 
+Regenerating a dataset from its record:
+  --config FILE     a dataset's generator.json: writes that dataset again, byte for byte, from
+                    the record alone (kind, name, seed and every parameter; for a dataset made
+                    with --from-map also the map and scenario file, which must have the content
+                    hashes the record gives). Needs --out; takes no NAME, --seed, --set or
+                    importer option. Recorded map paths are relative to the folder gen ran in:
+                    give a moved map with --from-map FILE and a moved scenario file with --scen
+                    FILE. Exit status 3 when the written generator.json differs from FILE (the
+                    files were written, but are not the recorded dataset: another C library or
+                    zlib, see docs/datasets.md, "Reproducibility")
+
 Options:
-  --out DIR         output folder (default: datasets/NAME)
+  --out DIR         output folder (default: datasets/NAME; required with --config)
   --seed N          override the recorded seed
   --set K=V[,K=V]   override generator parameters (listed below)
+  --only IDS        write only these problems, e.g. d00_c02,d04_c17 (the name without the
+                    dataset prefix), and the maps they use; no index.json or generator.json.
+                    Generated fields only (NAME or --config of a field)
   --help            this text
 
 Parameters (defaults for demo / field221 / the importers). field.*, dataset.*, rock_detection
@@ -67,11 +86,96 @@ void printParams(std::ostream& os) {
   }
 }
 
+std::set<std::string> splitIds(const std::string& list) {
+  std::set<std::string> ids;
+  std::size_t pos = 0;
+  while (pos <= list.size()) {
+    const std::size_t comma = list.find(',', pos);
+    std::string id = list.substr(pos, comma == std::string::npos ? std::string::npos : comma - pos);
+    if (!id.empty()) ids.insert(id);
+    if (comma == std::string::npos) break;
+    pos = comma + 1;
+  }
+  return ids;
+}
+
+// Names the --only problems that were not written: unknown, or skipped by the generator.
+void reportUnwritten(const std::set<std::string>& only, const DatasetIndex& index,
+                     const std::string& name) {
+  const std::string prefix = name + "-";
+  std::set<std::string> written;
+  for (const auto& p : index.problems) written.insert(p.stem().string().substr(prefix.size()));
+  for (const std::string& id : only) {
+    if (!written.count(id)) {
+      std::cerr << "hyposcope gen: --only " << id
+                << ": not written (no such cycle, or the generator skipped it)\n";
+    }
+  }
+}
+
+// gen --config FILE: the dataset the record describes, checked against the record afterwards.
+int runFromRecord(const Args& args, const std::string& config) {
+  if (!args.positional().empty())
+    return usageError("gen", "give either a dataset NAME or --config, not both");
+  for (const char* flag : {"seed", "set", "resolution", "clearance", "limit", "name"}) {
+    if (args.has(flag)) {
+      return usageError("gen", std::string("--") + flag +
+                                   " cannot be combined with --config: the record gives every "
+                                   "setting (use gen NAME or --from-map for variations)");
+    }
+  }
+  const auto out = args.get("out");
+  if (!out) return usageError("gen", "--config needs --out DIR (the folder to write into)");
+  auto record = readGeneratorRecord(config);
+  if (!record.ok()) {
+    std::cerr << "hyposcope gen: " << record.error().message << "\n";
+    return 1;
+  }
+  // Read before writing: --out may be the record's own folder.
+  const auto parse = [](const std::filesystem::path& file) {
+    std::ifstream in(file, std::ios::binary);
+    return nlohmann::json::parse(in, nullptr, false);
+  };
+  const nlohmann::json before = parse(config);
+  RegenerateOptions options;
+  if (auto m = args.get("from-map")) options.map = *m;
+  if (auto s = args.get("scen")) options.scen = *s;
+  if (auto only = args.get("only")) options.only = splitIds(*only);
+  options.progress = &std::cerr;
+  auto index = regenerateDataset(*record, config, *out, options);
+  if (!index.ok()) {
+    std::cerr << "hyposcope gen: " << index.error().message << "\n";
+    return 1;
+  }
+  std::cout << "wrote " << index->problems.size() << " problems to " << *out << "\n";
+  if (!options.only.empty()) {
+    reportUnwritten(options.only, *index, record->params.name);
+    return 0;
+  }
+  // The record lists what it wrote (problems, drives, skipped cycles): the new one must agree.
+  const nlohmann::json after = parse(std::filesystem::path(*out) / kGeneratorRecordFile);
+  if (before == after) {
+    std::cout << "generator.json equals " << config << "\n";
+    return 0;
+  }
+  std::string differs;
+  for (const auto& item : before.items()) {
+    if (!after.contains(item.key()) || after[item.key()] != item.value()) {
+      differs += (differs.empty() ? "" : ", ") + item.key();
+    }
+  }
+  std::cerr << "hyposcope gen: the written " << kGeneratorRecordFile << " differs from " << config
+            << " in: " << (differs.empty() ? std::string("its keys") : differs)
+            << "; the files are not the recorded dataset (docs/datasets.md, Reproducibility)\n";
+  return 3;
+}
+
 }  // namespace
 
 int runGen(const Argv& argv) {
   Args args(argv,
-            {"out", "seed", "set", "from-map", "scen", "resolution", "clearance", "limit", "name"},
+            {"out", "seed", "set", "from-map", "scen", "resolution", "clearance", "limit", "name",
+             "config", "only"},
             {});
   if (args.help()) {
     std::cout << kHelp;
@@ -79,7 +183,10 @@ int runGen(const Argv& argv) {
     return 0;
   }
   if (!args.ok()) return usageError("gen", args.error());
+  if (auto config = args.get("config")) return runFromRecord(args, *config);
   const auto fromMap = args.get("from-map");
+  if (fromMap && args.has("only"))
+    return usageError("gen", "--only works for generated fields, not with --from-map");
   GeneratorParams params;
   std::string name;
   if (fromMap) {
@@ -119,12 +226,16 @@ int runGen(const Argv& argv) {
   const std::string out = args.get("out").value_or("datasets/" + name);
 
   if (!fromMap) {
-    auto index = generateDataset(params, out, &std::cerr);
+    GenerateOptions options;
+    options.progress = &std::cerr;
+    if (auto only = args.get("only")) options.only = splitIds(*only);
+    auto index = generateDataset(params, out, options);
     if (!index.ok()) {
       std::cerr << "hyposcope gen: " << index.error().message << "\n";
       return 1;
     }
     std::cout << "wrote " << index->problems.size() << " problems to " << out << "\n";
+    reportUnwritten(options.only, *index, params.name);
     return 0;
   }
 

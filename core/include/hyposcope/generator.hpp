@@ -182,6 +182,10 @@ struct ImportSource {
   double resolution = 1.0;  // m/cell of a Moving AI map
   double clearance = 0.3;   // m of free space required beyond the vehicle's half width
   int limit = 0;            // at most this many scenario problems (0 = all)
+  // How generator.json names the map and the scenario file; empty: `map` and `scen` as given.
+  // gen --config keeps the record's names when the files are given at another place.
+  std::string mapRecordedAs;
+  std::string scenRecordedAs;
 };
 struct ImportReport {
   DatasetIndex index;
@@ -196,5 +200,47 @@ struct ImportReport {
                                                    const ImportSource& source,
                                                    const std::filesystem::path& folder,
                                                    std::ostream* progress = nullptr);
+
+// ---- generator.json: every dataset's record of how it was made, and regeneration from it.
+inline constexpr const char* kGeneratorRecordFormat = "hyposcope-generator";
+inline constexpr int kGeneratorRecordVersion = 2;
+inline constexpr const char* kGeneratorRecordFile = "generator.json";
+
+// "field": a simulated off-road field (gen NAME); "map": a map file as ground truth (gen
+// --from-map, with or without --scen).
+enum class DatasetKind : std::uint8_t { Field, Map };
+[[nodiscard]] const char* datasetKindName(DatasetKind kind);
+
+// What a record says is needed to make its dataset again: the outputs it also lists (problem
+// counts, drives, skipped cycles) are not read.
+struct GeneratorRecord {
+  DatasetKind kind = DatasetKind::Field;
+  GeneratorParams params;  // name, seed and every declared parameter
+  // kind Map: the source as recorded (map and scen as written, relative to the folder gen ran
+  // in) and the content hashes of the map (costMapContentHashString of the map as read) and of
+  // the scenario file's bytes ("" without --scen).
+  ImportSource source;
+  std::string mapHash;
+  std::string scenHash;
+};
+// Checks format, version, kind, name, seed, every parameter (present, a number, in range; no
+// unknown ones) and, for kind Map, the source fields. Errors name the file and the field.
+[[nodiscard]] Result<GeneratorRecord> readGeneratorRecord(const std::filesystem::path& file);
+
+struct RegenerateOptions {
+  // kind Map: read the map / scenario file from here instead of the recorded path (the record's
+  // names are still the ones written); the content hash must match either way.
+  std::optional<std::filesystem::path> map;
+  std::optional<std::filesystem::path> scen;
+  std::set<std::string> only;  // kind Field: as GenerateOptions::only
+  std::ostream* progress = nullptr;
+};
+// Writes the record's dataset into `folder`: generateDataset for a field, generateFromMap for a
+// map after checking that the source files exist and have the recorded content hashes (errors
+// name `recordFile` and the field: "x/generator.json: source.map_hash: ...").
+[[nodiscard]] Result<DatasetIndex> regenerateDataset(const GeneratorRecord& record,
+                                                     const std::filesystem::path& recordFile,
+                                                     const std::filesystem::path& folder,
+                                                     const RegenerateOptions& options = {});
 
 }  // namespace hyposcope

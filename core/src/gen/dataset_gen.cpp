@@ -103,7 +103,8 @@ Result<DatasetIndex> generateDataset(const GeneratorParams& params,
                                 {"maps", maps.count()},
                                 {"skipped", tally.skipped},
                                 {"drives", drivesRecord}};
-  if (auto w = gen::writeGeneratorRecord(params, extra, folder); !w.ok()) return w.error();
+  if (auto w = gen::writeGeneratorRecord(DatasetKind::Field, params, extra, folder); !w.ok())
+    return w.error();
   return index;
 }
 

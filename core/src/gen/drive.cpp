@@ -258,11 +258,13 @@ nlohmann::json paramsToJson(const GeneratorParams& params) {
   return j;
 }
 
-Result<void> writeGeneratorRecord(const GeneratorParams& params, const nlohmann::json& extra,
+Result<void> writeGeneratorRecord(DatasetKind kind, const GeneratorParams& params,
+                                  const nlohmann::json& extra,
                                   const std::filesystem::path& folder) {
   nlohmann::json j;
-  j["format"] = "hyposcope-generator";
-  j["version"] = 1;
+  j["format"] = kGeneratorRecordFormat;
+  j["version"] = kGeneratorRecordVersion;
+  j["kind"] = datasetKindName(kind);
   j["name"] = params.name;
   j["seed"] = params.seed;
   j["params"] = paramsToJson(params);

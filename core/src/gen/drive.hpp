@@ -100,9 +100,16 @@ struct DriveTally {
 
 // Every parameter as a flat JSON object keyed by the declared names.
 [[nodiscard]] nlohmann::json paramsToJson(const GeneratorParams& params);
-// generator.json: format, version, name, seed, every parameter, plus `extra` (source, drives).
-[[nodiscard]] Result<void> writeGeneratorRecord(const GeneratorParams& params,
+// generator.json: format, version, kind, name, seed, every parameter, plus `extra` (source,
+// drives). readGeneratorRecord (record.cpp) reads it back.
+[[nodiscard]] Result<void> writeGeneratorRecord(DatasetKind kind, const GeneratorParams& params,
                                                 const nlohmann::json& extra,
                                                 const std::filesystem::path& folder);
+
+// The ground truth of an import: a ROS map (.yaml/.yml) or a Moving AI map (.map, at
+// source.resolution), chosen by the extension.
+[[nodiscard]] Result<CostMap> loadTruthMap(const ImportSource& source);
+// "fnv1a64:0123456789abcdef" over a file's bytes (the scenario file's content hash).
+[[nodiscard]] Result<std::string> fileContentHash(const std::filesystem::path& file);
 
 }  // namespace hyposcope::gen

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <cstdio>
 #include <iomanip>
 #include <ostream>
 #include <sstream>
@@ -11,22 +12,13 @@
 #include "hyposcope/generator.hpp"
 #include "hyposcope/map_io.hpp"
 #include "hyposcope/rng.hpp"
+#include "hyposcope/trace_metadata.hpp"
+#include "io/json_io.hpp"
 #include "route.hpp"
 
 namespace hyposcope {
 
 namespace {
-
-Result<CostMap> loadTruth(const ImportSource& source) {
-  std::string ext = source.map.extension().string();
-  std::transform(ext.begin(), ext.end(), ext.begin(),
-                 [](unsigned char c) { return std::tolower(c); });
-  if (ext == ".map") return readMovingAiMap(source.map, source.resolution);
-  if (ext == ".yaml" || ext == ".yml") return readRosMap(source.map);
-  return makeError(ErrorKind::Unsupported,
-                   source.map.string() + ": unknown map extension '" + ext +
-                       "' (expected .yaml/.yml for a ROS map or .map for Moving AI)");
-}
 
 std::string fixed(double v, int digits = 2) {
   std::ostringstream os;
@@ -170,6 +162,34 @@ Result<void> scenarioProblems(const GeneratorParams& params, const ImportSource&
 
 }  // namespace
 
+namespace gen {
+
+Result<CostMap> loadTruthMap(const ImportSource& source) {
+  std::string ext = source.map.extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(),
+                 [](unsigned char c) { return std::tolower(c); });
+  if (ext == ".map") return readMovingAiMap(source.map, source.resolution);
+  if (ext == ".yaml" || ext == ".yml") return readRosMap(source.map);
+  return makeError(ErrorKind::Unsupported,
+                   source.map.string() + ": unknown map extension '" + ext +
+                       "' (expected .yaml/.yml for a ROS map or .map for Moving AI)");
+}
+
+Result<std::string> fileContentHash(const std::filesystem::path& file) {
+  auto text = jsonio::readText(file, "file");
+  if (!text.ok()) return text.error();
+  std::uint64_t h = 0xcbf29ce484222325ull;  // FNV-1a 64, as costMapContentHash
+  for (unsigned char c : *text) {
+    h ^= c;
+    h *= 0x100000001b3ull;
+  }
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "fnv1a64:%016llx", static_cast<unsigned long long>(h));
+  return std::string(buf);
+}
+
+}  // namespace gen
+
 GeneratorParams importParams() {
   GeneratorParams g = field221Params();
   g.name = "imported";
@@ -195,8 +215,16 @@ Result<ImportReport> generateFromMap(const GeneratorParams& params, const Import
   if (!(source.clearance >= 0.0) || !std::isfinite(source.clearance)) {
     return makeError(ErrorKind::Invalid, "--clearance must be a finite number >= 0");
   }
-  auto truth = loadTruth(source);
+  auto truth = gen::loadTruthMap(source);
   if (!truth.ok()) return truth.error();
+  // The record names the sources and their content, so gen --config can check it has the same.
+  const std::string mapHash = costMapContentHashString(*truth);
+  std::string scenHash;
+  if (source.scen) {
+    auto h = gen::fileContentHash(*source.scen);
+    if (!h.ok()) return h.error();
+    scenHash = *h;
+  }
   const GridTruth gt = GridTruth::build(std::move(truth).value(), params.perception.pieceSize);
   const double needed =
       0.5 * std::max(params.vehicle.length, params.vehicle.width) + source.clearance;
@@ -222,8 +250,15 @@ Result<ImportReport> generateFromMap(const GeneratorParams& params, const Import
   gen::MapWriter maps(folder, params.perception.cropToSensed != 0);
   nlohmann::json skipped = nlohmann::json::array();
   nlohmann::json extra;
-  extra["source"] = {{"map", source.map.string()},
-                     {"scen", source.scen ? source.scen->string() : std::string()},
+  const std::string mapName =
+      source.mapRecordedAs.empty() ? source.map.string() : source.mapRecordedAs;
+  const std::string scenName = !source.scen                    ? std::string()
+                               : source.scenRecordedAs.empty() ? source.scen->string()
+                                                               : source.scenRecordedAs;
+  extra["source"] = {{"map", mapName},
+                     {"map_hash", mapHash},
+                     {"scen", scenName},
+                     {"scen_hash", scenHash},
                      {"resolution", source.resolution},
                      {"clearance", source.clearance},
                      {"limit", source.limit}};
@@ -273,7 +308,8 @@ Result<ImportReport> generateFromMap(const GeneratorParams& params, const Import
   extra["maps"] = maps.count();
   extra["skipped_count"] = report.skipped;
   extra["skipped"] = skipped;
-  if (auto w = gen::writeGeneratorRecord(params, extra, folder); !w.ok()) return w.error();
+  if (auto w = gen::writeGeneratorRecord(DatasetKind::Map, params, extra, folder); !w.ok())
+    return w.error();
   return report;
 }
 
