@@ -34,7 +34,8 @@ Result<DatasetIndex> readDatasetIndex(const std::filesystem::path& folderOrIndex
     if (auto r = checkKeys(j, {"format", "version", "name", "problems"}, source, ""); !r.ok())
       return r.error();
     DatasetIndex index;
-    index.root = std::filesystem::absolute(file, ec).parent_path();
+    // Normalised, so that "d", "./d/" and "d//" give the same root and problem ids.
+    index.root = std::filesystem::absolute(file, ec).lexically_normal().parent_path();
     if (ec) return makeError(ErrorKind::Io, source + ": cannot resolve the dataset folder");
     if (const auto n = j.find("name"); n != j.end()) {
       if (!n->is_string())
