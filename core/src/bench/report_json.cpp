@@ -5,15 +5,16 @@
 #include <nlohmann/json.hpp>
 #include <optional>
 
+#include "bench/json_fields.hpp"
 #include "hyposcope/benchmark.hpp"
 #include "io/json_io.hpp"
 
 namespace hyposcope {
 namespace {
 
-using nlohmann::json;
-// Written with keys in the documented order (format and version first); read order-free.
-using ojson = nlohmann::ordered_json;
+using benchjson::FieldReader;
+using benchjson::json;
+using benchjson::ojson;
 
 ojson number(double v) {
   return std::isfinite(v) ? ojson(v) : ojson(nullptr);
@@ -30,6 +31,10 @@ ojson sampleJson(const SampleSummary& s) {
           {"q3", number(s.q3)},
           {"max", number(s.max)}};
 }
+
+}  // namespace
+
+namespace benchjson {
 
 ojson runJson(const RunRecord& r) {
   return {{"problem_index", r.problemIndex},
@@ -73,76 +78,6 @@ ojson sourceJson(const RunEnvironment& e) {
           {"jobs", e.jobs},
           {"wall_time", e.wallTime}};
 }
-
-// Reads fields of the parsed JSON; the first problem found is kept and later reads return
-// defaults, so the parser reads straight through and checks once at the end.
-class FieldReader {
- public:
-  explicit FieldReader(std::string source) : source_(std::move(source)) {}
-  [[nodiscard]] const std::optional<Error>& error() const { return error_; }
-
-  const json* object(const json& o, const char* key, const std::string& where) {
-    const json* v = find(o, key, where);
-    if (v && !v->is_object()) return fail(where, key, "expected an object"), nullptr;
-    return v;
-  }
-  const json* array(const json& o, const char* key, const std::string& where) {
-    const json* v = find(o, key, where);
-    if (v && !v->is_array()) return fail(where, key, "expected an array"), nullptr;
-    return v;
-  }
-  std::string str(const json& o, const char* key, const std::string& where) {
-    const json* v = find(o, key, where);
-    if (!v) return "";
-    if (!v->is_string()) return fail(where, key, "expected a string"), "";
-    return v->get<std::string>();
-  }
-  bool boolean(const json& o, const char* key, const std::string& where) {
-    const json* v = find(o, key, where);
-    if (!v) return false;
-    if (!v->is_boolean()) return fail(where, key, "expected true or false"), false;
-    return v->get<bool>();
-  }
-  // A finite number; `nullValue` is returned for JSON null when nulls are allowed.
-  double num(const json& o, const char* key, const std::string& where,
-             std::optional<double> nullValue = std::nullopt) {
-    const json* v = find(o, key, where);
-    if (!v) return 0.0;
-    if (v->is_null() && nullValue) return *nullValue;
-    if (!v->is_number()) return fail(where, key, "expected a number"), 0.0;
-    const double d = v->get<double>();
-    if (!std::isfinite(d)) return fail(where, key, "expected a finite number"), 0.0;
-    return d;
-  }
-  std::uint64_t count(const json& o, const char* key, const std::string& where) {
-    const json* v = find(o, key, where);
-    if (!v) return 0;
-    if (!v->is_number_unsigned() && !(v->is_number_integer() && v->get<std::int64_t>() >= 0)) {
-      return fail(where, key, "expected a non-negative integer"), 0;
-    }
-    return v->get<std::uint64_t>();
-  }
-  void keys(const json& o, const std::set<std::string>& allowed, const std::string& where) {
-    if (error_) return;
-    if (auto r = jsonio::checkKeys(o, allowed, source_, where); !r.ok()) error_ = r.error();
-  }
-  void fail(const std::string& where, const std::string& key, const std::string& what) {
-    if (!error_) {
-      error_ = jsonio::fieldError(ErrorKind::Invalid, source_,
-                                  where.empty() ? key : where + "." + key, what);
-    }
-  }
-
- private:
-  const json* find(const json& o, const char* key, const std::string& where) {
-    if (error_) return nullptr;
-    const auto it = o.find(key);
-    if (it == o.end()) return fail(where, key, "missing"), nullptr;
-    return &*it;
-  }
-  std::string source_;
-  std::optional<Error> error_;
-};
 
 RunRecord parseRun(FieldReader& f, const json& j, const std::string& where) {
   f.keys(j,
@@ -235,7 +170,57 @@ RunEnvironment parseSource(FieldReader& f, const json& j, const std::string& whe
   return e;
 }
 
-}  // namespace
+ojson settingsJson(const BenchSettings& settings) {
+  ojson modes = ojson::array();
+  for (Mode m : settings.modes) modes.push_back(std::string(modeName(m)));
+  return {{"modes", modes},
+          {"hypotheses", settings.hypotheses},
+          {"time_limit", settings.timeLimit},
+          {"epsilon", settings.epsilon}};
+}
+
+BenchSettings parseSettings(FieldReader& f, const json& s, const std::string& where) {
+  BenchSettings out;
+  f.keys(s, {"modes", "hypotheses", "time_limit", "epsilon"}, where);
+  out.modes.clear();
+  out.hypotheses.clear();
+  if (const json* modes = f.array(s, "modes", where)) {
+    std::string list;
+    for (const json& m : *modes) {
+      if (!list.empty()) list += ',';
+      list += m.is_string() ? m.get<std::string>() : m.dump();
+    }
+    auto parsedModes = parseModeList(list);
+    if (!parsedModes.ok())
+      f.fail(where, "modes", parsedModes.error().message);
+    else
+      out.modes = *parsedModes;
+  }
+  if (const json* hyps = f.array(s, "hypotheses", where)) {
+    std::string list;
+    for (const json& h : *hyps) {
+      if (!list.empty()) list += ',';
+      list += h.dump();
+    }
+    if (!hyps->empty()) {
+      auto parsedHyps = parseHypothesisList(list);
+      if (!parsedHyps.ok())
+        f.fail(where, "hypotheses", parsedHyps.error().message);
+      else
+        out.hypotheses = *parsedHyps;
+    }
+  }
+  out.timeLimit = f.num(s, "time_limit", where);
+  out.epsilon = f.num(s, "epsilon", where);
+  return out;
+}
+
+}  // namespace benchjson
+
+using benchjson::parseRun;
+using benchjson::parseSource;
+using benchjson::runJson;
+using benchjson::sourceJson;
 
 std::string benchJson(const BenchResults& results) {
   ojson j;
@@ -244,12 +229,7 @@ std::string benchJson(const BenchResults& results) {
   j["dataset"] = {{"name", results.datasetName},
                   {"path", results.datasetPath},
                   {"problems", results.datasetProblems}};
-  ojson modes = ojson::array();
-  for (Mode m : results.settings.modes) modes.push_back(std::string(modeName(m)));
-  j["settings"] = {{"modes", modes},
-                   {"hypotheses", results.settings.hypotheses},
-                   {"time_limit", results.settings.timeLimit},
-                   {"epsilon", results.settings.epsilon}};
+  j["settings"] = benchjson::settingsJson(results.settings);
   j["timing_comparable"] = results.timingComparable();
   ojson& sources = j["sources"] = ojson::array();
   for (const RunEnvironment& e : results.sources) sources.push_back(sourceJson(e));
@@ -296,37 +276,7 @@ Result<BenchResults> parseBenchJson(const std::string& text, const std::string& 
       out.datasetProblems = f.count(*d, "problems", "dataset");
     }
     if (const json* s = f.object(j, "settings", "")) {
-      f.keys(*s, {"modes", "hypotheses", "time_limit", "epsilon"}, "settings");
-      out.settings.modes.clear();
-      out.settings.hypotheses.clear();
-      if (const json* modes = f.array(*s, "modes", "settings")) {
-        std::string list;
-        for (const json& m : *modes) {
-          if (!list.empty()) list += ',';
-          list += m.is_string() ? m.get<std::string>() : m.dump();
-        }
-        auto parsedModes = parseModeList(list);
-        if (!parsedModes.ok())
-          f.fail("settings", "modes", parsedModes.error().message);
-        else
-          out.settings.modes = *parsedModes;
-      }
-      if (const json* hyps = f.array(*s, "hypotheses", "settings")) {
-        std::string list;
-        for (const json& h : *hyps) {
-          if (!list.empty()) list += ',';
-          list += h.dump();
-        }
-        if (!hyps->empty()) {
-          auto parsedHyps = parseHypothesisList(list);
-          if (!parsedHyps.ok())
-            f.fail("settings", "hypotheses", parsedHyps.error().message);
-          else
-            out.settings.hypotheses = *parsedHyps;
-        }
-      }
-      out.settings.timeLimit = f.num(*s, "time_limit", "settings");
-      out.settings.epsilon = f.num(*s, "epsilon", "settings");
+      out.settings = benchjson::parseSettings(f, *s, "settings");
     }
     if (const json* sources = f.array(j, "sources", "")) {
       for (std::size_t i = 0; i < sources->size() && !f.error(); ++i) {
