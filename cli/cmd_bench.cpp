@@ -5,6 +5,7 @@
 #include <cctype>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <iostream>
 #include <string>
 
@@ -40,7 +41,19 @@ Options:
                       share the CPU do not give comparable timings, and the outputs say so
   --shard I/N         run only the problems whose index in index.json is I modulo N
                       (0 <= I < N); combine the N output folders with 'bench merge'
+  --resume            continue an unfinished benchmark from the output folder's
+                      runs.partial.jsonl: runs recorded there are not planned again. Refused
+                      (exit 1, saying what differs) when the dataset (name, folder, problem
+                      count, file contents), the settings, the shard or the build differ. An
+                      incomplete last line (killed while writing it) is dropped with a note.
+                      Without that file the benchmark starts from the beginning
+  --max-runs N        plan at most N runs, then stop with exit status 4; the runs so far stay in
+                      runs.partial.jsonl for --resume (a long benchmark in time slots)
   --help              this text
+
+While it runs, every finished run is appended to DIR/runs.partial.jsonl and flushed, so a
+benchmark that is killed keeps what it did; the file is removed once the five outputs are
+written. A new benchmark (without --resume) refuses to start over such a file.
 
 bench merge DIR... --out DIR
   Reads DIR/results.json of each shard, checks that they were run with the same dataset and
@@ -48,7 +61,8 @@ bench merge DIR... --out DIR
   for the whole dataset into --out.
 
 Exit status: 0 done; 3 done, but some problems could not be read (their runs are "error");
-1 the dataset index or an output could not be read or written; 2 bad usage.
+4 stopped by --max-runs before the end (continue with --resume); 1 the dataset index or an
+output could not be read or written, or a resume was refused; 2 bad usage.
 )";
 
 std::string shellQuote(const std::string& s) {
@@ -81,15 +95,22 @@ class ProgressBar {
   ProgressBar() : tty_(::isatty(STDERR_FILENO) != 0) {}
 
   void operator()(const BenchProgress& p) {
+    if (!p.note.empty()) {
+      clear();
+      std::cerr << "hyposcope bench: " << p.note << "\n";
+      return;
+    }
     if (!p.loadError.empty()) {
       clear();
       std::cerr << "hyposcope bench: " << p.loadError
                 << "\n  (its runs are recorded as failed; continuing)\n";
       return;
     }
-    const double eta = p.runsDone > 0 ? p.elapsed * static_cast<double>(p.runsTotal - p.runsDone) /
-                                            static_cast<double>(p.runsDone)
-                                      : NAN;
+    // From this session's pace: runs taken from the journal (--resume) took no time here.
+    const std::size_t planned = p.runsDone - p.runsRecorded;
+    const double eta = planned > 0 ? p.elapsed * static_cast<double>(p.runsTotal - p.runsDone) /
+                                         static_cast<double>(planned)
+                                   : NAN;
     constexpr int kWidth = 24;
     const int filled = p.runsTotal ? static_cast<int>(kWidth * p.runsDone / p.runsTotal) : kWidth;
     std::string line = "[" + std::string(static_cast<std::size_t>(filled), '#') +
@@ -189,7 +210,9 @@ int runMerge(const Argv& argv) {
 
 int runBench(const Argv& argv) {
   if (!argv.empty() && argv[0] == "merge") return runMerge(Argv(argv.begin() + 1, argv.end()));
-  Args args(argv, {"modes", "hypotheses", "time-limit", "epsilon", "out", "jobs", "shard"}, {});
+  Args args(argv,
+            {"modes", "hypotheses", "time-limit", "epsilon", "out", "jobs", "shard", "max-runs"},
+            {"resume"});
   if (args.help()) {
     std::cout << kHelp;
     return 0;
@@ -212,7 +235,13 @@ int runBench(const Argv& argv) {
   const auto timeLimit = args.number("time-limit");
   const auto epsilon = args.number("epsilon");
   const auto jobs = args.integer("jobs");
+  const auto maxRuns = args.integer("max-runs");
   if (!args.ok()) return usageError("bench", args.error());
+  if (maxRuns) {
+    if (*maxRuns < 1) return usageError("bench", "--max-runs must be >= 1");
+    options.maxRuns = static_cast<std::size_t>(*maxRuns);
+  }
+  options.resume = args.has("resume");
   if (timeLimit) {
     if (*timeLimit < 0 || *timeLimit > 3600)
       return usageError("bench", "--time-limit must be in [0, 3600] s");
@@ -236,6 +265,23 @@ int runBench(const Argv& argv) {
   for (const std::string& a : argv) options.command += " " + shellQuote(a);
 
   const std::string dataset = args.positional()[0];
+  // The output folder holds the journal, so it is known before the first run.
+  std::string out;
+  if (auto o = args.get("out")) {
+    out = *o;
+  } else {
+    auto index = readDatasetIndex(dataset);
+    if (!index.ok()) {
+      std::cerr << "hyposcope bench: " << index.error().message << "\n";
+      return 1;
+    }
+    out = "out/bench-" + safeName(index->name);
+    if (options.shard.count > 1) {
+      out += "-shard" + std::to_string(options.shard.index) + "of" +
+             std::to_string(options.shard.count);
+    }
+  }
+  options.journal = std::filesystem::path(out) / kBenchJournalFile;
   if (options.jobs > 1) {
     std::cerr << "hyposcope bench: --jobs " << options.jobs
               << ": problems share the CPU, so these timings are not for comparison\n";
@@ -247,17 +293,19 @@ int runBench(const Argv& argv) {
     std::cerr << "hyposcope bench: " << results.error().message << "\n";
     return 1;
   }
-  std::string out;
-  if (auto o = args.get("out")) {
-    out = *o;
-  } else {
-    out = "out/bench-" + safeName(results->datasetName);
-    if (options.shard.count > 1) {
-      out += "-shard" + std::to_string(options.shard.index) + "of" +
-             std::to_string(options.shard.count);
-    }
+  if (results->runsLeft > 0) {
+    std::cerr << "hyposcope bench: stopped after --max-runs " << options.maxRuns << ": "
+              << results->runs.size() << " runs recorded in " << options.journal.string() << ", "
+              << results->runsLeft << " left; continue with --resume (no outputs written yet)\n";
+    return 4;
   }
-  return writeAndReport(*results, out, "bench");
+  const int code = writeAndReport(*results, out, "bench");
+  if (code == 0 || code == 3) {
+    // Everything is in the outputs now; a journal left behind would block the next run.
+    std::error_code ec;
+    std::filesystem::remove(options.journal, ec);
+  }
+  return code;
 }
 
 }  // namespace hyposcope::cli

@@ -3,8 +3,10 @@
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <nlohmann/json.hpp>
+#include <sstream>
 
 #include "bench_fixtures.hpp"
 #include "hyposcope/benchmark.hpp"
@@ -50,6 +52,9 @@ TEST_F(CliBench, HelpAndUsageErrors) {
   EXPECT_EQ(help.code, 0);
   EXPECT_NE(help.out.find("--shard I/N"), std::string::npos);
   EXPECT_NE(help.out.find("bench merge"), std::string::npos);
+  EXPECT_NE(help.out.find("--resume"), std::string::npos);
+  EXPECT_NE(help.out.find("--max-runs N"), std::string::npos);
+  EXPECT_NE(help.out.find(kBenchJournalFile), std::string::npos);
   EXPECT_EQ(bench("merge --help").code, 0);
 
   auto mode = bench(demo() + " --modes sh,vhe");
@@ -146,6 +151,73 @@ TEST_F(CliBench, BrokenProblemsAreNamedAndTheRestIsPlanned) {
   for (const RunRecord& x : results->runs) {
     EXPECT_EQ(x.status == "error", x.problemIndex < 2) << x.problem << " " << x.error;
   }
+}
+
+TEST_F(CliBench, StoppedRunResumesToTheSameRowsAsOneRun) {
+  const fs::path data = dir() / "tiny";
+  testing::writeTinyDataset(data, 3);
+  const std::string common =
+      data.string() + " --modes sh,veh,gegrh --hypotheses 2,3 --time-limit 0 --out ";
+  ASSERT_EQ(bench(common + (dir() / "all").string()).code, 0);
+  EXPECT_FALSE(fs::exists(dir() / "all" / kBenchJournalFile)) << "removed once written";
+
+  // Stopped after 7 of 15 runs: the journal holds them, no outputs yet.
+  const fs::path out = dir() / "sliced";
+  const fs::path journal = out / kBenchJournalFile;
+  auto first = bench(common + out.string() + " --max-runs 7");
+  EXPECT_EQ(first.code, 4) << first.err;
+  EXPECT_NE(first.err.find("8 left; continue with --resume"), std::string::npos) << first.err;
+  EXPECT_FALSE(fs::exists(out / kBenchJsonFile));
+  std::string text = testing::readAll(journal);
+  EXPECT_EQ(std::count(text.begin(), text.end(), '\n'), 2 + 7);
+  // As if killed while writing the 7th run: half its line is on disk.
+  text.resize(text.size() - 40);
+  testing::writeAll(journal, text);
+
+  // Without --resume the journal is not overwritten.
+  auto fresh = bench(common + out.string());
+  EXPECT_EQ(fresh.code, 1);
+  EXPECT_NE(fresh.err.find("--resume"), std::string::npos) << fresh.err;
+  // Other settings are refused, saying which.
+  auto other = bench(data.string() + " --modes sh,veh,gegrh --hypotheses 2,3 --time-limit 0.5 " +
+                     "--resume --out " + out.string());
+  EXPECT_EQ(other.code, 1);
+  EXPECT_NE(other.err.find("cannot resume"), std::string::npos) << other.err;
+  EXPECT_NE(other.err.find("time limit 0.5 s"), std::string::npos) << other.err;
+
+  auto rest = bench(common + out.string() + " --resume");
+  ASSERT_EQ(rest.code, 0) << rest.err;
+  EXPECT_NE(rest.err.find("line 9 is incomplete"), std::string::npos) << rest.err;
+  EXPECT_NE(rest.err.find("6 of 15 runs recorded"), std::string::npos) << rest.err;
+  EXPECT_NE(rest.err.find("15/15 runs"), std::string::npos) << rest.err;
+  EXPECT_FALSE(fs::exists(journal));
+  auto all = readBenchJson(dir() / "all" / kBenchJsonFile);
+  auto resumed = readBenchJson(out / kBenchJsonFile);
+  ASSERT_TRUE(all.ok() && resumed.ok());
+  ASSERT_EQ(resumed->runs.size(), all->runs.size());
+  for (std::size_t i = 0; i < all->runs.size(); ++i) {
+    EXPECT_TRUE(sameOutcome(resumed->runs[i], all->runs[i])) << i;
+  }
+  ASSERT_EQ(resumed->sources.size(), 2u) << "both sessions are named";
+  EXPECT_NE(resumed->sources[0].command.find("--max-runs 7"), std::string::npos);
+  EXPECT_NE(resumed->sources[1].command.find("--resume"), std::string::npos);
+  // The table's rows, timings aside, are the uninterrupted run's.
+  auto rows = [](const std::string& md) {
+    std::string keep;
+    std::istringstream in(md);
+    for (std::string line; std::getline(in, line);) {
+      if (line.rfind("| Solved", 0) == 0 || line.rfind("| Path duration", 0) == 0 ||
+          line.rfind("| Expansions", 0) == 0 || line.rfind("| Reroutes", 0) == 0) {
+        keep += line + "\n";
+      }
+    }
+    return keep;
+  };
+  const std::string want = rows(testing::readAll(dir() / "all" / kBenchMarkdownFile));
+  EXPECT_FALSE(want.empty());
+  EXPECT_EQ(rows(testing::readAll(out / kBenchMarkdownFile)), want);
+
+  EXPECT_EQ(bench(common + out.string() + " --max-runs 0").code, 2);
 }
 
 TEST_F(CliBench, ParallelJobsSayTimingsAreNotForComparison) {

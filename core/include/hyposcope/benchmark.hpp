@@ -131,6 +131,9 @@ struct BenchResults {
   BenchSettings settings;
   std::vector<RunEnvironment> sources;  // one per shard that contributed
   std::vector<RunRecord> runs;          // sorted: problem index, settings mode order, hypotheses
+  // Runs of the shard not planned because BenchOptions::maxRuns stopped the benchmark (not
+  // written to results.json; such results are incomplete and continue from the journal).
+  std::size_t runsLeft = 0;
   // Timings are comparable across groups only when every source ran one problem at a time on
   // one kind of machine.
   [[nodiscard]] bool timingComparable() const;
@@ -138,8 +141,9 @@ struct BenchResults {
 
 // Progress while a benchmark runs; called from worker threads, one call at a time.
 struct BenchProgress {
-  std::size_t runsDone = 0;
-  std::size_t runsTotal = 0;
+  std::size_t runsDone = 0;      // including runsRecorded
+  std::size_t runsTotal = 0;     // of the shard
+  std::size_t runsRecorded = 0;  // taken from the journal of an earlier run (--resume)
   std::size_t problemsDone = 0;
   std::size_t problemsTotal = 0;   // in this shard
   std::size_t problemOrdinal = 0;  // 1-based position of this run's problem in the shard
@@ -150,6 +154,7 @@ struct BenchProgress {
   bool problemFinished = false;  // this was the problem's last run
   const RunRecord* record = nullptr;
   std::string loadError;  // set when the problem file could not be read
+  std::string note;       // set (alone) for a message before the runs: what --resume found
 };
 using BenchProgressFn = std::function<void(const BenchProgress&)>;
 
@@ -158,11 +163,22 @@ struct BenchOptions {
   Shard shard;
   int jobs = 1;
   std::string command;  // recorded in the output
+  // The journal (kBenchJournalFile in the output folder): when set, each finished run is
+  // appended to it and flushed, so a benchmark that is killed keeps what it did. A journal that
+  // already exists is refused unless `resume` is set.
+  std::filesystem::path journal;
+  // Continue the journal: runs recorded there with the same dataset (name, folder, problem
+  // count, content fingerprint), settings, shard and build are kept and not planned again; any
+  // mismatch is an error saying what differs. An incomplete last line (killed mid-write) is
+  // dropped with a note. Without a journal file the benchmark starts from the beginning.
+  bool resume = false;
+  // Stop after planning this many runs (0 = no limit); the rest stay for a later resume.
+  std::size_t maxRuns = 0;
 };
 
 // Runs the shard's problems of the dataset. A problem that cannot be read (missing map, wrong
-// version, ...) becomes "error" records naming the file, and the benchmark goes on. Fails only
-// when the dataset index itself cannot be read.
+// version, ...) becomes "error" records naming the file, and the benchmark goes on. Fails when
+// the dataset index cannot be read, or the journal cannot be resumed or written.
 [[nodiscard]] Result<BenchResults> runBenchmark(const std::filesystem::path& dataset,
                                                 const BenchOptions& options,
                                                 const BenchProgressFn& progress = {});
@@ -191,6 +207,9 @@ inline constexpr const char* kBenchCsvFile = "results.csv";
 inline constexpr const char* kBenchMarkdownFile = "summary.md";
 inline constexpr const char* kBenchPathDurationSvg = "box_path_duration.svg";
 inline constexpr const char* kBenchPlanningTimeSvg = "box_planning_time.svg";
+// The journal of a run in progress (JSON Lines, docs/benchmark.md): removed by `hyposcope bench`
+// once the five outputs are written.
+inline constexpr const char* kBenchJournalFile = "runs.partial.jsonl";
 // Writes all five files into dir (created if needed).
 [[nodiscard]] Result<void> writeBenchOutputs(const BenchResults& results,
                                              const std::filesystem::path& dir);

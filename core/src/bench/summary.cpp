@@ -145,10 +145,11 @@ Result<BenchResults> mergeResults(const std::vector<BenchResults>& parts) {
                                              ") are missing runs: is a shard missing?");
   }
   sortRuns(out.runs, out.settings);
-  std::sort(out.sources.begin(), out.sources.end(),
-            [](const RunEnvironment& a, const RunEnvironment& b) {
-              return a.shard.index < b.shard.index;
-            });
+  // Stable: the sessions of a resumed shard keep their order.
+  std::stable_sort(out.sources.begin(), out.sources.end(),
+                   [](const RunEnvironment& a, const RunEnvironment& b) {
+                     return a.shard.index < b.shard.index;
+                   });
   return out;
 }
 
