@@ -177,6 +177,59 @@ TEST(MultiHypothesis, GoalEdgeCostSitsBetweenShAndVeh) {
   EXPECT_LE(gegrh.stats.expansions, geh.stats.expansions) << "revision focuses the search";
 }
 
+// The paper's goal-edge figure: a wall that only the secondary map has, reaching down from the
+// map's edge across the straight line from start to goal, with open ground below it. SH drives
+// straight through it, VEH goes round below it with its footprint clear, and the multi-hypothesis
+// trajectory is the compromise the paper draws: it crosses the wall's lower edge, far less deep
+// than SH's, because the secondary hypothesis's reroute from a divergence point near that edge is
+// cheap. GEGRH shows it; GEH does not on this lattice (docs/algorithms.md, "What the goal-edge
+// case shows here"), and the test says so rather than leave it out.
+TEST(MultiHypothesis, GoalEdgeFigureCrossesTheObstacleEdgeNotItsMiddle) {
+  CostMap primary = blankMap(48.0, 24.0);
+  CostMap secondary = primary;
+  const double wx0 = 22.0, wx1 = 30.0, wy0 = 6.0, wy1 = 24.0;  // open below y = 6
+  fillBox(secondary, wx0, wy0, wx1, wy1);
+  Problem p = makeProblem({primary, secondary}, {3.0, 12.0, 0.0, 1.0}, 44.0, 12.0, 1.5);
+  // A slow vehicle (2 m/s) can turn away from the wall from a divergence point near it, so the
+  // secondary reroute's cost depends on where the path meets the wall, as in the paper's grid.
+  p.vehicle.maxSpeed = 2.0;
+  p.lattice.speedLevels = {0.5, 1.0, 2.0};
+  auto space = SearchSpace::build(p).value();
+  // How far above the wall's open lower edge a trajectory goes while inside the wall's x range
+  // (negative: it stays below the edge).
+  auto heightAboveEdge = [&](const SolveResult& r) {
+    double most = -kInfiniteCost;
+    for (const auto& q : r.trajectory) {
+      if (q.x >= wx0 && q.x <= wx1) most = std::max(most, q.y - wy0);
+    }
+    return most;
+  };
+  const SolveResult sh = solve(Mode::SH, p);
+  const SolveResult veh = solve(Mode::VEH, p);
+  const SolveResult geh = solve(Mode::GEH, p);
+  const SolveResult gegrh = solve(Mode::GEGRH, p);
+  for (const auto* r : {&sh, &veh, &geh, &gegrh}) {
+    ASSERT_EQ(r->status, SolveStatus::Optimal) << r->message;
+    EXPECT_EQ(invalidJoins(space, r->path, 1u), 0) << "every final trajectory is valid in the primary map";
+  }
+  const double sh_h = heightAboveEdge(sh);
+  const double vehClear = minDistanceToBox(veh.trajectory, wx0, wy0, wx1, wy1);
+  EXPECT_NEAR(sh_h, 6.0, 0.3) << "SH drives straight through the middle of the wall";
+  EXPECT_GT(vehClear, 0.7) << "VEH keeps its footprint clear of the wall";
+  // GEGRH: nearer the wall than VEH (it enters it), but through its edge, not its middle.
+  EXPECT_EQ(minDistanceToBox(gegrh.trajectory, wx0, wy0, wx1, wy1), 0.0);
+  EXPECT_GT(heightAboveEdge(gegrh), 0.0);
+  EXPECT_LT(heightAboveEdge(gegrh), 0.4 * sh_h) << "GEGRH crosses the wall near its edge";
+  EXPECT_GT(gegrh.pathDuration, sh.pathDuration);
+  EXPECT_LT(gegrh.pathDuration, veh.pathDuration);
+  EXPECT_LT(gegrh.searchCost, geh.searchCost) << "revision found a cheaper compromise than GEH's candidates";
+  // GEH: its averaged cost lies between SH's and VEH's, but every goal state it evaluates is
+  // reached along the nominally cheapest (straight) path, which shares its secondary reroute; so
+  // its trajectory is SH's. Checked so that a change in this behaviour is noticed and documented.
+  EXPECT_GT(geh.searchCost, sh.searchCost);
+  EXPECT_NEAR(heightAboveEdge(geh), sh_h, 0.3);
+}
+
 TEST(MultiHypothesis, PropertiesOver200GeneratedProblems) {
   int solved = 0;
   for (std::uint64_t seed = 500; seed < 700; ++seed) {

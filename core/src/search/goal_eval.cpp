@@ -214,6 +214,11 @@ void Engine::evaluateGoal(NodeId n) {
     children_[c.parent].push_back(candidate);
     goalRecords_.push_back(std::move(rec));
   }
+  // Update goal-edge cost: the lattice goal node now carries the evaluated cost, so a different
+  // path into the same goal state competes with it and is evaluated when its nominal cost is
+  // lower (without this, only paths nominally cheaper than the first one could ever reach this
+  // goal state again, and GEH kept SH's path: docs/algorithms.md, "The goal node's cost").
+  if (primaryValid) nodes_[n].g = cost;
   // Otherwise no trajectory valid in the primary hypothesis ends here and the candidate is dropped.
   if (emitter_.on()) emitter_.emit(0, GoalEdgeCostUpdated{n, std::move(costs), cost, candidate});
   if (!primaryValid) return;

@@ -295,6 +295,8 @@ class Builder {
                   m->primitive = primitive;
                   m->status = ReplayStatus::Open;  // reinserted (GEGRH: GraphRevised follows)
                 }
+                // The lattice goal node carries the evaluated cost (Engine::evaluateGoal).
+                if (NodeMutation* g = mutate(slot, x.goalNode, i)) g->g = x.cost;
               }
               if (e.context == 0 && evaluating_) {
                 for (std::uint32_t h = 0; h < eval_.size(); ++h) {
