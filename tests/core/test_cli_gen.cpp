@@ -12,6 +12,7 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "temp_dir_test.hpp"
 #include "cli_runner.hpp"
 #include "hyposcope/generator.hpp"
 #include "hyposcope/problem.hpp"
@@ -24,20 +25,9 @@ using hyposcope::testing::CliRun;
 
 CliRun run(const std::string& args) { return hyposcope::testing::runCli(args); }
 
-class CliGen : public ::testing::Test {
+class CliGen : public hyposcope::testing::TempDirTest {
  protected:
-  void SetUp() override {
-    static std::atomic<int> counter{0};
-    dir_ = fs::temp_directory_path() /
-           ("hyposcope_cli_gen_" + std::to_string(::getpid()) + "_" + std::to_string(counter++));
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-  void write(const std::string& name, const std::string& text) {
-    std::ofstream out(dir_ / name, std::ios::binary);
-    out << text;
-  }
-  fs::path dir_;
+  CliGen() : TempDirTest("cli_gen") {}
 };
 
 // 60 x 20 open cells with a wall of trees and one gap, used at 1 m/cell.

@@ -12,6 +12,7 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "temp_dir_test.hpp"
 #include "cli_runner.hpp"
 
 namespace {
@@ -33,16 +34,9 @@ Run runStdout(const std::string& args) {
   return {r.code, r.out};
 }
 
-class CliMap : public ::testing::Test {
+class CliMap : public hyposcope::testing::TempDirTest {
  protected:
-  void SetUp() override {
-    static std::atomic<int> counter{0};
-    dir_ = fs::temp_directory_path() /
-           ("hyposcope_cli_" + std::to_string(::getpid()) + "_" + std::to_string(counter++));
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-  fs::path dir_;
+  CliMap() : TempDirTest("cli") {}
 };
 
 const std::vector<std::string> kRows = {"@@@@@", "@..S@", "@.T.@", "@@@@@"};

@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "temp_dir_test.hpp"
 #include "gen/route.hpp"
 #include "hyposcope/generator.hpp"
 #include "hyposcope/map_io.hpp"
@@ -34,16 +35,9 @@ void spit(const fs::path& p, const std::string& text) {
   out << text;
 }
 
-class Import : public ::testing::Test {
+class Import : public hyposcope::testing::TempDirTest {
  protected:
-  void SetUp() override {
-    static std::atomic<int> counter{0};
-    dir_ = fs::temp_directory_path() /
-           ("hyposcope_import_" + std::to_string(::getpid()) + "_" + std::to_string(counter++));
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-  fs::path dir_;
+  Import() : TempDirTest("import") {}
 };
 
 // A 60 m x 40 m ROS map at 0.25 m/cell (map_saver pixels: 254 free, 0 occupied, 205 unknown):

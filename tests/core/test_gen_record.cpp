@@ -13,6 +13,7 @@
 #include <nlohmann/json.hpp>
 #include <set>
 
+#include "temp_dir_test.hpp"
 #include "gen/drive.hpp"
 #include "hyposcope/generator.hpp"
 
@@ -68,15 +69,9 @@ GeneratorParams smallImport() {
   return g;
 }
 
-class Record : public ::testing::Test {
+class Record : public hyposcope::testing::TempDirTest {
  protected:
-  void SetUp() override {
-    static std::atomic<int> counter{0};
-    dir_ = fs::temp_directory_path() /
-           ("hyposcope_record_" + std::to_string(::getpid()) + "_" + std::to_string(counter++));
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
+  Record() : TempDirTest("record") {}
   // The record at `file` with `edit` applied, written next to it as NAME.
   fs::path edited(const fs::path& file, const std::string& name,
                   const std::function<void(json&)>& edit) {
@@ -86,7 +81,6 @@ class Record : public ::testing::Test {
     spit(out, j.dump(2));
     return out;
   }
-  fs::path dir_;
 };
 
 const fs::path kShipped = fs::path(HYPOSCOPE_SOURCE_DIR) / "datasets";

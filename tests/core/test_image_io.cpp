@@ -9,6 +9,7 @@
 #include <iterator>
 #include <string>
 
+#include "temp_dir_test.hpp"
 #include "hyposcope/map_io.hpp"
 #include "hyposcope/png_codec.hpp"
 
@@ -17,20 +18,9 @@ namespace {
 
 namespace fs = std::filesystem;
 
-class ImageIo : public ::testing::Test {
+class ImageIo : public hyposcope::testing::TempDirTest {
  protected:
-  void SetUp() override {
-    static std::atomic<int> counter{0};
-    dir_ = fs::temp_directory_path() /
-           ("hyposcope_image_" + std::to_string(::getpid()) + "_" + std::to_string(counter++));
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-  fs::path write(const std::string& name, const std::string& bytes) {
-    std::ofstream(dir_ / name, std::ios::binary) << bytes;
-    return dir_ / name;
-  }
-  fs::path dir_;
+  ImageIo() : TempDirTest("image") {}
 };
 
 GrayImage ramp(int w, int h) {

@@ -12,6 +12,7 @@
 #include <sstream>
 #include <string>
 
+#include "temp_dir_test.hpp"
 #include "hyposcope/map_io.hpp"
 
 namespace hyposcope {
@@ -19,20 +20,9 @@ namespace {
 
 namespace fs = std::filesystem;
 
-class MovingAi : public ::testing::Test {
+class MovingAi : public hyposcope::testing::TempDirTest {
  protected:
-  void SetUp() override {
-    static std::atomic<int> counter{0};
-    dir_ = fs::temp_directory_path() /
-           ("hyposcope_mai_" + std::to_string(::getpid()) + "_" + std::to_string(counter++));
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-  fs::path write(const std::string& name, const std::string& text) {
-    std::ofstream(dir_ / name, std::ios::binary) << text;
-    return dir_ / name;
-  }
-  fs::path dir_;
+  MovingAi() : TempDirTest("mai") {}
 };
 
 // Rows top first, as in the file.

@@ -14,6 +14,7 @@
 #include <sstream>
 #include <string>
 
+#include "temp_dir_test.hpp"
 #include "hyposcope/map_io.hpp"
 #include "hyposcope/png_codec.hpp"
 
@@ -22,24 +23,13 @@ namespace {
 
 namespace fs = std::filesystem;
 
-class RosMap : public ::testing::Test {
+class RosMap : public hyposcope::testing::TempDirTest {
  protected:
-  void SetUp() override {
-    static std::atomic<int> counter{0};
-    dir_ = fs::temp_directory_path() /
-           ("hyposcope_ros_" + std::to_string(::getpid()) + "_" + std::to_string(counter++));
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-  fs::path write(const std::string& name, const std::string& text) {
-    std::ofstream(dir_ / name, std::ios::binary) << text;
-    return dir_ / name;
-  }
+  RosMap() : TempDirTest("ros") {}
   // A P5 image from top-row-first pixels.
   void pgm(const std::string& name, int w, int h, const std::vector<std::uint8_t>& px) {
     ASSERT_TRUE(writePgm(GrayImage{w, h, px}, dir_ / name).ok());
   }
-  fs::path dir_;
 };
 
 std::string exact(double v) {
