@@ -1,4 +1,4 @@
-// A test fixture that gives each test a fresh folder of its own under the system's temp folder,
+// File helpers for tests, and a test fixture that gives each test a fresh folder of its own under the system's temp folder,
 // removed after the test. Derive from it and name the folder:
 //   class RosMap : public hyposcope::testing::TempDirTest {
 //    protected:
@@ -12,10 +12,21 @@
 #include <atomic>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <string>
 #include <utility>
 
 namespace hyposcope::testing {
+
+// A whole file's bytes ("" when it cannot be read), and the other way round.
+inline std::string slurp(const std::filesystem::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), {}};
+}
+
+inline void spit(const std::filesystem::path& p, const std::string& bytes) {
+  std::ofstream(p, std::ios::binary) << bytes;
+}
 
 class TempDirTest : public ::testing::Test {
  protected:
@@ -31,7 +42,7 @@ class TempDirTest : public ::testing::Test {
 
   // Writes `bytes` to dir_/name and returns the path.
   std::filesystem::path write(const std::string& name, const std::string& bytes) {
-    std::ofstream(dir_ / name, std::ios::binary) << bytes;
+    spit(dir_ / name, bytes);
     return dir_ / name;
   }
 

@@ -85,10 +85,7 @@ TEST_F(CliGen, FromMapWritesADatasetAndReportsSkippedRows) {
   EXPECT_TRUE(fs::exists(dir_ / "sc" / "fieldtest-s0000.json"));
 }
 
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  return {std::istreambuf_iterator<char>(in), {}};
-}
+using hyposcope::testing::slurp;
 
 TEST_F(CliGen, ConfigRegeneratesShippedProblemsFromTheRecord) {
   const fs::path shipped = fs::path(HYPOSCOPE_SOURCE_DIR) / "datasets" / "field221";

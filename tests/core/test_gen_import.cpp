@@ -25,15 +25,9 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  return {std::istreambuf_iterator<char>(in), {}};
-}
+using hyposcope::testing::slurp;
 
-void spit(const fs::path& p, const std::string& text) {
-  std::ofstream out(p, std::ios::binary);
-  out << text;
-}
+using hyposcope::testing::spit;
 
 class Import : public hyposcope::testing::TempDirTest {
  protected:

@@ -23,15 +23,9 @@ namespace {
 namespace fs = std::filesystem;
 using nlohmann::json;
 
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  return {std::istreambuf_iterator<char>(in), {}};
-}
+using hyposcope::testing::slurp;
 
-void spit(const fs::path& p, const std::string& text) {
-  std::ofstream out(p, std::ios::binary);
-  out << text;
-}
+using hyposcope::testing::spit;
 
 std::set<std::string> filesUnder(const fs::path& root) {
   std::set<std::string> out;

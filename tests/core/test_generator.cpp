@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 #include <set>
 
+#include "temp_dir_test.hpp"
 #include "gen/drive.hpp"
 #include "hyposcope/generator.hpp"
 #include "hyposcope/map_io.hpp"
@@ -21,10 +22,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  return {std::istreambuf_iterator<char>(in), {}};
-}
+using hyposcope::testing::slurp;
 
 fs::path tempDir(const std::string& name) {
   const fs::path d =
