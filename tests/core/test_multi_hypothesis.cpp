@@ -1,6 +1,7 @@
 // PEH, GEH and GEGRH on the paper's worked cases and over generated problems.
 #include <gtest/gtest.h>
 
+#include <filesystem>
 #include <map>
 #include <set>
 
@@ -184,16 +185,23 @@ TEST(MultiHypothesis, GoalEdgeCostSitsBetweenShAndVeh) {
 // than SH's, because the secondary hypothesis's reroute from a divergence point near that edge is
 // cheap. GEGRH shows it; GEH does not on this lattice (docs/algorithms.md, "What the goal-edge
 // case shows here"), and the test says so rather than leave it out.
-TEST(MultiHypothesis, GoalEdgeFigureCrossesTheObstacleEdgeNotItsMiddle) {
+constexpr double kWallX0 = 22.0, kWallX1 = 30.0, kWallY0 = 6.0, kWallY1 = 24.0;  // open below y = 6
+
+Problem goalEdgeWall() {
   CostMap primary = blankMap(48.0, 24.0);
   CostMap secondary = primary;
-  const double wx0 = 22.0, wx1 = 30.0, wy0 = 6.0, wy1 = 24.0;  // open below y = 6
-  fillBox(secondary, wx0, wy0, wx1, wy1);
+  fillBox(secondary, kWallX0, kWallY0, kWallX1, kWallY1);
   Problem p = makeProblem({primary, secondary}, {3.0, 12.0, 0.0, 1.0}, 44.0, 12.0, 1.5);
   // A slow vehicle (2 m/s) can turn away from the wall from a divergence point near it, so the
   // secondary reroute's cost depends on where the path meets the wall, as in the paper's grid.
   p.vehicle.maxSpeed = 2.0;
   p.lattice.speedLevels = {0.5, 1.0, 2.0};
+  return p;
+}
+
+TEST(MultiHypothesis, GoalEdgeFigureCrossesTheObstacleEdgeNotItsMiddle) {
+  const double wx0 = kWallX0, wx1 = kWallX1, wy0 = kWallY0, wy1 = kWallY1;
+  const Problem p = goalEdgeWall();
   auto space = SearchSpace::build(p).value();
   // How far above the wall's open lower edge a trajectory goes while inside the wall's x range
   // (negative: it stays below the edge).
@@ -228,6 +236,23 @@ TEST(MultiHypothesis, GoalEdgeFigureCrossesTheObstacleEdgeNotItsMiddle) {
   // its trajectory is SH's. Checked so that a change in this behaviour is noticed and documented.
   EXPECT_GT(geh.searchCost, sh.searchCost);
   EXPECT_NEAR(heightAboveEdge(geh), sh_h, 0.3);
+}
+
+// The shipped example (datasets/examples/goal_edge, ROS maps drawn by a script) is the same world:
+// every mode plans the same trajectory there as on the world built above.
+TEST(MultiHypothesis, GoalEdgeExampleFileIsTheTestedWorld) {
+  auto file = readProblem(std::filesystem::path(HYPOSCOPE_SOURCE_DIR) / "datasets/examples/goal_edge/goal_edge.json");
+  ASSERT_TRUE(file.ok()) << file.error().describe();
+  EXPECT_EQ(file->planner.initialEpsilon, 1.0);
+  EXPECT_EQ(file->planner.timeLimit, 0.0);
+  const Problem built = goalEdgeWall();
+  for (Mode m : {Mode::SH, Mode::VEH, Mode::GEGRH}) {
+    const SolveResult a = solve(m, *file);
+    const SolveResult b = solve(m, built);
+    ASSERT_EQ(a.status, SolveStatus::Optimal) << modeName(m) << ": " << a.message;
+    EXPECT_NEAR(a.pathDuration, b.pathDuration, 1e-6) << modeName(m);
+    EXPECT_EQ(a.path, b.path) << modeName(m);
+  }
 }
 
 TEST(MultiHypothesis, PropertiesOver200GeneratedProblems) {
