@@ -21,12 +21,9 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(ZSTD REQUIRED IMPORTED_TARGET libzstd)
 find_package(Threads REQUIRED)
 
-# The git revision and build type are recorded in benchmark and trace outputs.
-execute_process(COMMAND git rev-parse --short=12 HEAD WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
-                OUTPUT_VARIABLE HYPOSCOPE_GIT_REV OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
-if(NOT HYPOSCOPE_GIT_REV)
-  set(HYPOSCOPE_GIT_REV "unknown")
-endif()
+# The git revision and build type are recorded in benchmark and trace outputs. The revision is
+# read at every build (core/CMakeLists.txt, cmake/GitRevision.cmake), not once at configure time:
+# a build after a new commit must not report the old one.
 
 add_subdirectory(core)
 add_subdirectory(viewer)

@@ -8,8 +8,17 @@ target_link_libraries(hyposcope_core PUBLIC Eigen3::Eigen nlohmann_json::nlohman
                                      PRIVATE PNG::PNG PkgConfig::ZSTD Threads::Threads)
 target_compile_definitions(hyposcope_core PRIVATE
   HYPOSCOPE_VERSION="${PROJECT_VERSION}"
-  HYPOSCOPE_GIT_REV="${HYPOSCOPE_GIT_REV}"
   HYPOSCOPE_BUILD_TYPE="${CMAKE_BUILD_TYPE}")
+
+# generated/hyposcope_git_rev.h, refreshed at every build; only build_info.cpp includes it.
+set(HYPOSCOPE_GIT_REV_HEADER ${CMAKE_CURRENT_BINARY_DIR}/generated/hyposcope_git_rev.h)
+add_custom_target(hyposcope_git_rev
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${CMAKE_SOURCE_DIR} -DOUTPUT=${HYPOSCOPE_GIT_REV_HEADER}
+          -P ${CMAKE_SOURCE_DIR}/cmake/GitRevision.cmake
+  BYPRODUCTS ${HYPOSCOPE_GIT_REV_HEADER}
+  COMMENT "Reading the git revision")
+add_dependencies(hyposcope_core hyposcope_git_rev)
+target_include_directories(hyposcope_core PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 
 # The dataset generator must write the same bytes on every machine (docs/datasets.md,
 # "Reproducibility"): no fused multiply-add contraction, which GCC applies by default wherever the

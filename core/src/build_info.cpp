@@ -1,5 +1,7 @@
 #include "hyposcope/build_info.hpp"
 
+#include "hyposcope_git_rev.h"  // generated at build time (cmake/GitRevision.cmake)
+
 namespace hyposcope {
 
 const BuildInfo& buildInfo() {
