@@ -101,7 +101,11 @@ TEST_F(CliMap, TextOutputShowsSizeAndHistogram) {
   const std::size_t lethalLine = r.out.find("lethal (254)");
   ASSERT_NE(lethalLine, std::string::npos);
   const std::string line = r.out.substr(lethalLine, r.out.find('\n', lethalLine) - lethalLine);
-  EXPECT_NE(line.find(" " + std::to_string(countChars("@OTW")) + " "), std::string::npos) << line;
+  // Built by appending: GCC 12 warns falsely (-Wrestrict, PR 105651) on " " + std::string&&.
+  std::string count = " ";
+  count += std::to_string(countChars("@OTW"));
+  count += " ";
+  EXPECT_NE(line.find(count), std::string::npos) << line;
   char pct[32];
   std::snprintf(pct, sizeof pct, "%.2f%%", 100.0 * countChars("@OTW") / 20.0);
   EXPECT_NE(line.find(pct), std::string::npos) << line;
