@@ -18,8 +18,8 @@
 // most of what keeping events in memory costs (--warm-heap measures that easier case).
 //
 // Usage: bench_planner [DATASET] [--time-limit S] [--repeat N] [--modes sh,veh,...] [--hyps 2,3]
-//                      [--sinks off,rec,file,count] [--zstd-level L] [--no-compress] [--chunk-events N]
-//                      [--warm-heap]
+//                      [--sinks off,rec,file,count] [--compress] [--zstd-level L] [--chunk-events N]
+//                      [--chunk-bytes N] [--warm-heap]
 #include <algorithm>
 #include <array>
 #include <chrono>
@@ -30,6 +30,8 @@
 #include <map>
 #include <string>
 #include <vector>
+
+#include <unistd.h>
 
 #if defined(__GLIBC__)
 #include <malloc.h>
@@ -148,8 +150,8 @@ int main(int argc, char** argv) {
     const std::string a = argv[i];
     if (a == "--help") {
       std::cout << "Usage: bench_planner [DATASET] [--time-limit S] [--repeat N] [--modes sh,veh,peh,geh,gegrh]\n"
-                   "                     [--hyps 2,3] [--sinks off,rec,file,count] [--zstd-level L] [--no-compress]\n"
-                   "                     [--chunk-events N] [--warm-heap]\n"
+                   "                     [--hyps 2,3] [--sinks off,rec,file,count] [--compress] [--zstd-level L]\n"
+                   "                     [--no-compress] [--chunk-events N] [--chunk-bytes N] [--warm-heap]\n"
                    "Plans every problem of DATASET (default datasets/demo) with no sink (off), the in-memory\n"
                    "recorder (rec) and the trace file writer (file), interleaved run by run in a rotating order,\n"
                    "and prints the median of the paired ratios rec/off and file/off (wall clock, the planner's\n"
@@ -158,7 +160,10 @@ int main(int argc, char** argv) {
                    "before every run (a cold heap, as in a one-shot process); --warm-heap skips that.\n"
                    "--sinks count adds a sink that only counts events (what\n"
                    "building them costs); --sinks without 'off' just runs the others (for a profiler).\n"
-                   "Defaults: --sinks off,rec,file, --repeat 7, --time-limit 1, zstd level 1.\n";
+                   "The file writer's options: --compress (zstd chunks, level --zstd-level), --no-compress,\n"
+                   "--chunk-events, --chunk-bytes (0: chunks close by event count only); defaults are\n"
+                   "TraceWriteOptions' (raw chunks aligned on 128 KiB).\n"
+                   "Defaults: --sinks off,rec,file, --repeat 7, --time-limit 1.\n";
       return 0;
     } else if (a == "--time-limit" && i + 1 < argc) {
       timeLimit = std::stod(argv[++i]);
@@ -168,6 +173,10 @@ int main(int argc, char** argv) {
       writeOptions.zstdLevel = std::stoi(argv[++i]);
     } else if (a == "--chunk-events" && i + 1 < argc) {
       writeOptions.chunkEvents = static_cast<std::uint32_t>(std::max(1, std::stoi(argv[++i])));
+    } else if (a == "--chunk-bytes" && i + 1 < argc) {
+      writeOptions.chunkBytes = static_cast<std::size_t>(std::max(0, std::stoi(argv[++i])));
+    } else if (a == "--compress") {
+      writeOptions.compress = true;
     } else if (a == "--warm-heap") {
       warmHeap = true;
     } else if (a == "--no-compress") {
@@ -218,12 +227,15 @@ int main(int argc, char** argv) {
     problems.push_back(std::move(p.value()));
   }
   const bool haveOff = std::find(variants.begin(), variants.end(), kOff) != variants.end();
-  std::printf("%s\ndataset %s: %zu problems, time limit %.2f s, %d repeats, zstd %s level %d, chunks of %u events\n",
+  std::printf("%s\ndataset %s: %zu problems, time limit %.2f s, %d repeats, zstd %s level %d, chunks of at most %u "
+              "events and %zu bytes\n",
               buildInfoString().c_str(), dataset.c_str(), problems.size(), timeLimit, repeat,
-              writeOptions.compress ? "on" : "off", writeOptions.zstdLevel, writeOptions.chunkEvents);
+              writeOptions.compress ? "on" : "off", writeOptions.zstdLevel, writeOptions.chunkEvents,
+              writeOptions.chunkBytes);
   std::printf("method: variants interleaved per problem in rotating order; ratios are medians of paired runs\n");
 
-  const std::string traceFile = "/tmp/hyposcope_bench_planner.hpstrace";
+  // One file per process: other sessions on the machine may run this benchmark at the same time.
+  const std::string traceFile = "/tmp/hyposcope_bench_planner_" + std::to_string(::getpid()) + ".hpstrace";
   for (std::size_t hyps : hypsList) {
     // Untraced planning time and path duration per mode, for the mode-against-mode ratios.
     std::map<Mode, std::pair<double, double>> modeMeans;

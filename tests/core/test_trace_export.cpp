@@ -125,7 +125,7 @@ TEST(TraceCli, InfoPrintsTheSummary) {
   const auto path = writeFile(t, "cli_info");
   const CliRun text = cli("trace info " + path.string());
   ASSERT_EQ(text.code, 0);
-  EXPECT_NE(text.out.find("format version:  1"), std::string::npos) << text.out;
+  EXPECT_NE(text.out.find("format version:  " + std::to_string(kTraceFormatVersion)), std::string::npos) << text.out;
   EXPECT_NE(text.out.find("problem:         export"), std::string::npos) << text.out;
   EXPECT_NE(text.out.find("recovered:       no"), std::string::npos) << text.out;
   EXPECT_NE(text.out.find("edge_generated          " + std::to_string(t.count(3))), std::string::npos) << text.out;

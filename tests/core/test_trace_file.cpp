@@ -9,6 +9,7 @@
 #include <iomanip>
 #include <iostream>
 #include <regex>
+#include <set>
 
 #include "hyposcope/trace.hpp"
 #include "hyposcope/trace_codec.hpp"
@@ -61,8 +62,8 @@ TEST(TraceFile, EveryKindRoundTripsAcrossSeveralChunks) {
 TEST(TraceFile, CompressedAndRawChunksReadTheSame) {
   SyntheticSearch search(11);
   const auto events = search.run(30000);
-  const auto zstdPath = writeTrace("zstd", events);
-  const auto rawPath = writeTrace("raw", events, TraceWriteOptions{kTraceDefaultChunkEvents, 1u << 20, false});
+  const auto zstdPath = writeTrace("zstd", events, TraceWriteOptions{4096, 1u << 20, true});
+  const auto rawPath = writeTrace("raw", events);
   auto z = TraceFile::open(zstdPath);
   auto r = TraceFile::open(rawPath);
   ASSERT_TRUE(z.ok() && r.ok());
@@ -79,7 +80,7 @@ TEST(TraceFile, CompressedAndRawChunksReadTheSame) {
 
 TEST(TraceFile, TinyChunksStayRawWhenZstdDoesNotPay) {
   const auto events = allKindsEvents();
-  const auto path = writeTrace("tiny", events, TraceWriteOptions{1});
+  const auto path = writeTrace("tiny", events, TraceWriteOptions{1, 0, true});
   auto file = TraceFile::open(path);
   ASSERT_TRUE(file.ok());
   ASSERT_EQ(file->chunks().size(), events.size());
@@ -89,15 +90,42 @@ TEST(TraceFile, TinyChunksStayRawWhenZstdDoesNotPay) {
   EXPECT_EQ(firstDifference(events, readAllOrFail(path)), -1);
 }
 
+// Raw chunks close before a record that would take them past the next multiple of chunkBytes in
+// the file and are padded with zeros to end exactly there, so every chunk after the first starts
+// on a boundary; chunks closed by the event count (and the last one) are not padded.
 TEST(TraceFile, ChunksAlsoCloseAtTheByteLimit) {
   SyntheticSearch search(3);
   const auto events = search.run(5000);
   const auto path = writeTrace("bytes", events, TraceWriteOptions{100000, 8192});
   auto file = TraceFile::open(path);
   ASSERT_TRUE(file.ok());
-  EXPECT_GT(file->chunks().size(), 5u);
-  for (const auto& c : file->chunks()) EXPECT_LT(c.rawSize, 8192u + 4096u);
+  const auto& chunks = file->chunks();
+  ASSERT_GT(chunks.size(), 5u);
+  for (std::size_t i = 0; i < chunks.size(); ++i) {
+    const std::uint64_t end = chunks[i].offset + kTraceFrameHeaderSize + chunks[i].storedSize;
+    EXPECT_LE(chunks[i].rawSize + kTraceFrameHeaderSize, 8192u + 2048u) << i;
+    if (i + 1 < chunks.size()) {
+      EXPECT_EQ(end % 8192, 0u) << i;
+      EXPECT_EQ(end, chunks[i + 1].offset) << i;
+    }
+  }
   EXPECT_EQ(firstDifference(events, readAllOrFail(path)), -1);
+  // A chunk closed by the event count is not padded; the next one realigns.
+  const auto mixed = writeTrace("bytes_mixed", events, TraceWriteOptions{300, 8192});
+  auto m = TraceFile::open(mixed);
+  ASSERT_TRUE(m.ok());
+  int aligned = 0, counted = 0;
+  for (const auto& c : m->chunks()) {
+    const bool full = c.eventCount == 300;
+    counted += full ? 1 : 0;
+    aligned += (c.offset + kTraceFrameHeaderSize + c.storedSize) % 8192 == 0 ? 1 : 0;
+  }
+  EXPECT_GT(counted, 0);
+  EXPECT_GT(aligned, 0);
+  EXPECT_EQ(firstDifference(events, readAllOrFail(mixed)), -1);
+  // Compressed chunks are not padded (their stored size varies anyway).
+  const auto z = writeTrace("bytes_zstd", events, TraceWriteOptions{100000, 8192, true});
+  EXPECT_EQ(firstDifference(events, readAllOrFail(z)), -1);
 }
 
 TEST(TraceFile, RandomAccessReadsAnyRange) {
@@ -168,12 +196,12 @@ TEST(TraceFile, BookmarkOnARecoveredFileWritesAFooterFirst) {
 TEST(TraceFile, RefusesNewerAndUnknownVersionsNamingThem) {
   const auto path = writeTrace("version", allKindsEvents());
   auto bytes = readBytes(path);
-  bytes[8] = 2;  // format version, little-endian u32 at offset 8
-  auto r = TraceFile::openBytes(bytes, "v2");
+  bytes[8] = 3;  // format version, little-endian u32 at offset 8
+  auto r = TraceFile::openBytes(bytes, "v3");
   ASSERT_FALSE(r.ok());
   EXPECT_EQ(r.error().kind, ErrorKind::Version);
-  EXPECT_NE(r.error().message.find("format version 2 is newer"), std::string::npos) << r.error().message;
-  EXPECT_NE(r.error().message.find("version 1"), std::string::npos) << r.error().message;
+  EXPECT_NE(r.error().message.find("format version 3 is newer"), std::string::npos) << r.error().message;
+  EXPECT_NE(r.error().message.find("versions 1 to 2"), std::string::npos) << r.error().message;
   bytes[8] = 0;
   EXPECT_EQ(TraceFile::openBytes(bytes).error().kind, ErrorKind::Version);
 }
@@ -222,42 +250,64 @@ TEST(TraceFile, DamagedFooterFallsBackToScanning) {
 }
 
 // Every committed sample tests/data/traces/trace_v<N>.hpstrace must keep loading, and the current
-// version must have one. HYPOSCOPE_REGENERATE_TRACE_SAMPLES=1 rewrites the current version's sample.
+// version must have one. HYPOSCOPE_REGENERATE_TRACE_SAMPLES=1 rewrites the current version's sample
+// (from sampleV2Events(): change this when version 3 arrives, and never touch older samples).
 TEST(TraceFile, EveryCommittedFormatVersionStillLoads) {
   const fs::path dir = fs::path(HYPOSCOPE_SOURCE_DIR) / "tests/data/traces";
   const fs::path current = dir / ("trace_v" + std::to_string(kTraceFormatVersion) + ".hpstrace");
+  static_assert(kTraceFormatVersion == 2, "a new format version needs its own frozen sample events");
   if (const char* regen = std::getenv("HYPOSCOPE_REGENERATE_TRACE_SAMPLES"); regen && std::string(regen) == "1") {
     fs::create_directories(dir);
     fs::remove(current);
-    auto sink = TraceFileSink::create(current, nlohmann::json::parse(kSampleV1Metadata),
-                                      TraceWriteOptions{kSampleV1ChunkEvents});
+    // Raw chunks aligned on 4 KiB, so the sample holds both padded chunks (closed by size) and
+    // unpadded ones (closed by the event count).
+    auto sink = TraceFileSink::create(current, nlohmann::json::parse(kSampleV2Metadata),
+                                      TraceWriteOptions{kSampleV2ChunkEvents, kSampleV2ChunkBytes, false});
     ASSERT_TRUE(sink.ok());
-    for (const Event& e : sampleV1Events()) (*sink)->record(e);
+    for (const Event& e : sampleV2Events()) (*sink)->record(e);
     ASSERT_TRUE((*sink)->close().ok());
     ASSERT_TRUE(appendTraceBookmark(current, "first solution", 20).ok());
   }
   ASSERT_TRUE(fs::exists(current)) << "no sample for format version " << kTraceFormatVersion;
   const std::regex name("trace_v([0-9]+)\\.hpstrace");
-  int samples = 0;
+  std::set<std::uint32_t> versions;
   for (const auto& entry : fs::directory_iterator(dir)) {
     std::smatch m;
     const std::string file = entry.path().filename().string();
     if (!std::regex_match(file, m, name)) continue;
-    ++samples;
+    versions.insert(static_cast<std::uint32_t>(std::stoul(m[1])));
     auto trace = Trace::load(entry.path());
     ASSERT_TRUE(trace.ok()) << file << ": " << trace.error().describe();
     EXPECT_EQ(trace->origin().formatVersion, static_cast<std::uint32_t>(std::stoul(m[1])));
     EXPECT_FALSE(trace->origin().recovered) << file;
     EXPECT_GT(trace->size(), 0u) << file;
   }
-  EXPECT_GE(samples, 1);
-  // The v1 sample holds exactly the frozen fixture.
+  // One sample for every version ever written.
+  for (std::uint32_t v = kTraceOldestReadVersion; v <= kTraceFormatVersion; ++v) {
+    EXPECT_TRUE(versions.count(v)) << "no sample for format version " << v;
+  }
+  // Each sample holds exactly its frozen fixture.
   auto v1 = TraceFile::open(dir / "trace_v1.hpstrace");
   ASSERT_TRUE(v1.ok());
+  EXPECT_EQ(v1->formatVersion(), 1u);
   EXPECT_EQ(v1->metadata(), nlohmann::json::parse(kSampleV1Metadata));
   EXPECT_EQ(v1->bookmarks(), (std::vector<TraceBookmark>{{"first solution", 20}}));
   EXPECT_GT(v1->chunks().size(), 3u);
   EXPECT_EQ(firstDifference(sampleV1Events(), *v1->readAll()), -1);
+  auto v2 = TraceFile::open(dir / "trace_v2.hpstrace");
+  ASSERT_TRUE(v2.ok());
+  EXPECT_EQ(v2->formatVersion(), 2u);
+  EXPECT_EQ(v2->metadata(), nlohmann::json::parse(kSampleV2Metadata));
+  EXPECT_EQ(v2->bookmarks(), (std::vector<TraceBookmark>{{"first solution", 20}}));
+  EXPECT_GT(v2->chunks().size(), 3u);
+  EXPECT_EQ(firstDifference(sampleV2Events(), *v2->readAll()), -1);
+  int padded = 0, counted = 0;
+  for (const auto& c : v2->chunks()) {
+    padded += (c.offset + kTraceFrameHeaderSize + c.storedSize) % kSampleV2ChunkBytes == 0 ? 1 : 0;
+    counted += c.eventCount == kSampleV2ChunkEvents ? 1 : 0;
+  }
+  EXPECT_GT(padded, 1);
+  EXPECT_GT(counted, 0);
 }
 
 TEST(Trace, SummariesFromALiveStream) {
@@ -331,7 +381,7 @@ TEST(TraceFile, MeasureBytesPerEvent) {
   SyntheticSearch search(2024);
   const auto events = search.run(100000);
   std::vector<std::uint8_t> raw;
-  TraceRecordState state;
+  TraceRecordState state = traceChunkStart(0);
   for (const Event& e : events) encodeTraceEvent(e, state, raw);
   const double n = static_cast<double>(events.size());
   std::cout << "events " << events.size() << ", raw records " << std::fixed << std::setprecision(2)

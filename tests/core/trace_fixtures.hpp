@@ -4,7 +4,7 @@
 // uses no <random> distributions, so the streams are the same on every platform.
 //
 // allKindsEvents() and SyntheticSearch(seed) with the default options are frozen: the committed
-// sample tests/data/traces/trace_v1.hpstrace is compared against them.
+// samples tests/data/traces/trace_v<N>.hpstrace are compared against them.
 #pragma once
 
 #include <bit>
@@ -76,6 +76,9 @@ struct SyntheticOptions {
   std::uint32_t hypotheses = 3;
   std::uint32_t expansionsPerSolution = 1500;
   std::uint32_t rerouteExpansions = 120;
+  // As the planner emits them: an expansion's edges and cost updates take its time (the default,
+  // false, keeps the frozen streams: a clock tick per edge).
+  bool edgesShareTime = false;
 };
 
 // An endless stream of plausible search events; next() returns them in seq order.
@@ -125,7 +128,7 @@ class SyntheticSearch {
                             static_cast<std::uint8_t>(n % 16), static_cast<std::uint8_t>(n % 5)};
     const int edges = 8 + static_cast<int>(rng_.below(5));
     for (int k = 0; k < edges; ++k) {
-      tick(200, 900);
+      if (!o_.edgesShareTime) tick(200, 900);
       const std::uint64_t r = rng_.below(100);
       const EdgeVerdict verdict = r < 40   ? EdgeVerdict::Kept
                                   : r < 75 ? EdgeVerdict::NotImproving
@@ -251,7 +254,7 @@ inline bool sameEvent(const Event& a, const Event& b) {
                  x.validityMask == y.validityMask && x.verdict == y.verdict && bitsEqual(x.cost, y.cost);
         } else if constexpr (std::is_same_v<T, NodeCostImproved>) {
           return x.node == y.node && x.parent == y.parent && bitsEqual(x.g, y.g) && bitsEqual(x.h, y.h) &&
-                 x.inOpen == y.inOpen;
+                 x.inOpen == y.inOpen && bitsEqual(x.perHypothesis, y.perHypothesis);
         } else if constexpr (std::is_same_v<T, GoalReached>) {
           return x.node == y.node && bitsEqual(x.g, y.g);
         } else if constexpr (std::is_same_v<T, DivergenceFound>) {
@@ -304,6 +307,23 @@ inline std::vector<Event> sampleV1Events() {
 inline constexpr std::uint32_t kSampleV1ChunkEvents = 256;
 inline const char* kSampleV1Metadata =
     R"({"format":"hyposcope-trace-metadata","version":1,"problem":{"name":"sample_v1"},"mode":"gegrh"})";
+
+// The frozen content of tests/data/traces/trace_v2.hpstrace: the v1 sample's events, then a
+// synthetic search timed as the planner times it (an expansion's edges share its time, so most
+// records take version 2's short forms), with seqs shifted past the rest. Never change it.
+inline std::vector<Event> sampleV2Events() {
+  auto v = sampleV1Events();
+  SyntheticSearch search(20261214, SyntheticOptions{3, 300, 40, true});
+  for (Event e : search.run(1500)) {
+    e.seq += 10000;
+    v.push_back(std::move(e));
+  }
+  return v;
+}
+inline constexpr std::uint32_t kSampleV2ChunkEvents = 200;
+inline constexpr std::size_t kSampleV2ChunkBytes = 4096;
+inline const char* kSampleV2Metadata =
+    R"({"format":"hyposcope-trace-metadata","version":1,"problem":{"name":"sample_v2"},"mode":"gegrh"})";
 
 // A fresh path under the system temp directory, unique per process and name. The directory is
 // removed when the test process exits normally.

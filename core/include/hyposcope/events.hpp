@@ -17,7 +17,10 @@ namespace hyposcope {
 using NodeId = std::uint32_t;     // index of a node within its search context
 using ContextId = std::uint32_t;  // 0 = main search; each reroute sub-search gets a new id
 inline constexpr NodeId kNoNode = 0xFFFFFFFFu;
-inline constexpr std::uint32_t kTraceFormatVersion = 1;
+// Version 2 (record tags with flags, edge records relative to the previous edge) is written;
+// version 1 is still read (docs/trace_format.md, "Versioning").
+inline constexpr std::uint32_t kTraceFormatVersion = 2;
+inline constexpr std::uint32_t kTraceOldestReadVersion = 1;
 
 // Why an edge was kept or dropped when it was generated.
 enum class EdgeVerdict : std::uint8_t {

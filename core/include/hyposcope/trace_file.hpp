@@ -31,19 +31,25 @@ inline constexpr std::size_t kTraceTrailerSize = 24;
 inline constexpr std::uint32_t kTraceMaxWriterBytes = 4096;
 // No frame payload (raw or stored) may exceed this; checked before any allocation.
 inline constexpr std::uint32_t kTraceMaxFramePayload = 64u << 20;
-// Events per chunk, measured in docs/trace_format.md: 4096 compresses to 15.2 B/event against 14.5
-// for 16384 and 16.5 for 1024, and bounds what a killed writer loses to one chunk (~5 ms of search).
-inline constexpr std::uint32_t kTraceDefaultChunkEvents = 4096;
+// At most this many events per chunk. Chunks are normally closed by size first (chunkBytes).
+inline constexpr std::uint32_t kTraceDefaultChunkEvents = 16384;
+// Raw chunks end on multiples of this many bytes in the file: the page cache takes whole aligned
+// 128 KiB writes at less than half the cost per page of unaligned ones (docs/trace_format.md,
+// "What writing costs"), and a killed writer loses at most one chunk (~10 000 events, a few ms).
+inline constexpr std::uint32_t kTraceDefaultChunkBytes = 128u << 10;
 
 enum class TraceFrameType : std::uint8_t { Metadata = 1, Events = 2, Footer = 3, Bookmarks = 4 };
 enum class TraceCodec : std::uint8_t { Raw = 0, Zstd = 1 };
 
 struct TraceWriteOptions {
   std::uint32_t chunkEvents = kTraceDefaultChunkEvents;  // a chunk closes at this many events
-  std::size_t chunkBytes = 1u << 20;  // ... or when its raw payload reaches this many bytes
-  bool compress = true;               // try zstd; a chunk is stored raw unless zstd is smaller
-  // zstd level 1: on planner traces it stores 7.3 B/event against 7.0 at level 3, for about 60%
-  // of the compression time (docs/trace_format.md, "Size").
+  // ... or before a record that would take its frame past the next multiple of chunkBytes in the
+  // file (raw chunks are then padded with zeros to end there); 0: no size limit.
+  std::size_t chunkBytes = kTraceDefaultChunkBytes;
+  // Compress chunks with zstd (each stored raw unless zstd is smaller). Off by default: zstd on the
+  // planning thread costs more than everything else the writer does (~40 ns an event against ~20),
+  // for files about 2.8x smaller (docs/trace_format.md, "Size").
+  bool compress = false;
   int zstdLevel = 1;
 };
 
@@ -64,11 +70,12 @@ struct TraceBookmark {
   bool operator==(const TraceBookmark&) const = default;
 };
 
-// Writes events to a trace file as they arrive: record() copies the event into a batch; a worker
-// thread encodes, compresses, writes and flushes (fwrite + fflush) each complete chunk, so a
-// killed process leaves every chunk the worker had written readable (chunksWritten() counts
-// them). record() cannot fail loudly (TraceSink's contract); the first error is kept in
-// status() and later events are dropped. The destructor finishes an unfinished file.
+// Writes events to a trace file as they arrive, on the calling thread: record() encodes the event
+// into the open chunk; a complete chunk is checksummed and written (one write() call, unbuffered),
+// so a killed process leaves every complete chunk readable (chunksWritten() counts them). No
+// worker thread (measured: on a machine with no idle core it cost more than it saved).
+// record() cannot fail loudly (TraceSink's contract); the first error is kept in status() and
+// later events are dropped. The destructor finishes an unfinished file.
 class TraceFileSink final : public TraceSink {
  public:
   // Creates (truncates) the file and writes the header and the metadata frame.

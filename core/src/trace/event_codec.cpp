@@ -1,5 +1,8 @@
-// Event records (docs/trace_format.md, "Event records"): kind byte, zigzag seq delta, context,
-// time, then the kind's fields in declaration order.
+// Event records (docs/trace_format.md, "Event records"). Version 2 (written): a tag byte (kind and
+// flags); unless the record continues the previous one (next seq, same context and time), the seq
+// delta, context and time; then the kind's fields, where edge_generated and node_cost_improved
+// leave out what equals the chunk's previous edge. Version 1 (still read): kind byte, zigzag seq
+// delta, context, time, then every field in declaration order.
 #include <array>
 #include <bit>
 #include <algorithm>
@@ -119,26 +122,7 @@ void encode(RecordWriter& w, const NodeExpanded& p) {
   w.f64(p.g);
   w.f64(p.h);
 }
-constexpr std::size_t bound(const EdgeGenerated&) { return 5 + 5 + kStateBound + 3 + 5 + 1 + 8; }
-void encode(RecordWriter& w, const EdgeGenerated& p) {
-  w.node(p.from);
-  w.node(p.to);
-  putState(w, p.toState);
-  w.varint32(p.primitive);
-  w.varint32(p.validityMask);
-  w.u8(static_cast<std::uint8_t>(p.verdict));
-  w.f64(p.cost);
-}
-std::size_t bound(const NodeCostImproved& p) { return 5 + 5 + 8 + 8 + 1 + 10 + 8 * p.perHypothesis.size(); }
-void encode(RecordWriter& w, const NodeCostImproved& p) {
-  w.node(p.node);
-  w.node(p.parent);
-  w.f64(p.g);
-  w.f64(p.h);
-  w.boolean(p.inOpen);
-  w.varint(p.perHypothesis.size());
-  for (double g : p.perHypothesis) w.f64(g);
-}
+std::size_t bound(const NodeCostImproved& p) { return 5 + 5 + 8 + 8 + 10 + 8 * p.perHypothesis.size(); }
 constexpr std::size_t bound(const GoalReached&) { return 5 + 8; }
 void encode(RecordWriter& w, const GoalReached& p) {
   w.node(p.node);
@@ -308,19 +292,25 @@ void decode(ByteReader& r, SearchFinished& p) {
   p.solved = r.boolean();
 }
 
-template <std::size_t I>
-EventPayload decodeAlternative(ByteReader& r) {
-  std::variant_alternative_t<I, EventPayload> p;
-  decode(r, p);
-  return EventPayload{std::in_place_index<I>, std::move(p)};
-}
 
-using Decoder = EventPayload (*)(ByteReader&);
-template <std::size_t... I>
-constexpr std::array<Decoder, sizeof...(I)> makeDecoders(std::index_sequence<I...>) {
-  return {&decodeAlternative<I>...};
+// ---- version 2: the record header and the short forms ------------------------------------------
+
+constexpr std::uint8_t kKindMask = 0x0F;
+constexpr std::uint8_t kNext = 0x10;  // seq = previous + 1, context and time as the previous record's
+// edge_generated
+constexpr std::uint8_t kEdgeFrom = 0x20;  // from = state.node
+constexpr std::uint8_t kEdgeCost = 0x40;  // cost = the previous edge's, bit for bit
+constexpr std::uint8_t kEdgeMask = 0x80;  // validityMask = the previous edge's
+// edge_generated's second byte: verdict in bits 0..2, then
+constexpr std::uint8_t kEdgeNoTo = 0x08;  // to = kNoNode (not stored)
+constexpr std::uint8_t kEdgeWide = 0x10;  // heading and speed in a byte each (else one byte, 4 bits each)
+// node_cost_improved
+constexpr std::uint8_t kCostEdge = 0x20;  // node = the previous edge's to, parent = state.node
+constexpr std::uint8_t kCostOpen = 0x40;  // inOpen
+
+constexpr std::uint64_t zigzag64(std::int64_t v) {
+  return (static_cast<std::uint64_t>(v) << 1) ^ static_cast<std::uint64_t>(v >> 63);
 }
-constexpr auto kDecoders = makeDecoders(std::make_index_sequence<kEventKindCount>{});
 
 // Time: varint(zigzag(ns - prevNs) << 1) when double(ns) / 1e9 reproduces the time bit for bit
 // (|time| < 1e9 s keeps every term inside 64 bits), else the byte 1 and the raw f64.
@@ -332,26 +322,22 @@ bool exactNanoseconds(double t, std::int64_t& ns) {
   return std::bit_cast<std::uint64_t>(static_cast<double>(ns) / 1e9) == std::bit_cast<std::uint64_t>(t);
 }
 
-// Time: varint(zigzag(ns - prevNs) << 1) when double(ns) / 1e9 reproduces the time bit for bit,
-// else the byte 1 and the raw f64. Most records repeat the previous record's time (edges take
-// their expansion's), which is the byte 0 without any arithmetic.
-void putTime(RecordWriter& w, double t, TraceRecordState& state) {
-  const std::uint64_t bits = std::bit_cast<std::uint64_t>(t);
-  if (state.prevTimeExact && bits == state.prevTimeBits) {
+// A time equal to the last one stored as nanoseconds is the delta 0, the byte 0, without arithmetic.
+void putTime(RecordWriter& w, double t, std::uint64_t bits, TraceRecordState& state) {
+  if (state.nsExact && bits == state.nsTimeBits) {
     w.u8(0);
     return;
   }
   std::int64_t ns = 0;
   if (exactNanoseconds(t, ns)) {
     const std::int64_t d = ns - state.prevTimeNs;
-    w.varint(((static_cast<std::uint64_t>(d) << 1) ^ static_cast<std::uint64_t>(d >> 63)) << 1);
+    w.varint(zigzag64(d) << 1);
     state.prevTimeNs = ns;
-    state.prevTimeBits = bits;
-    state.prevTimeExact = true;
+    state.nsTimeBits = bits;
+    state.nsExact = true;
   } else {
     w.u8(1);
     w.f64(t);
-    state.prevTimeExact = false;
   }
 }
 
@@ -373,40 +359,126 @@ double getTime(ByteReader& r, std::int64_t& prevNs) {
   return static_cast<double>(ns) / 1e9;
 }
 
-}  // namespace
-
-std::size_t encodeTraceEventAt(const Event& event, TraceRecordState& state, std::vector<std::uint8_t>& buffer,
-                               std::size_t used) {
-  return std::visit(
-      [&](const auto& p) {
-        const std::size_t need = used + kRecordHeaderBound + bound(p);
-        if (buffer.size() < need) buffer.resize(std::max(need, 2 * buffer.size()));
-        RecordWriter w(buffer.data() + used);
-        w.u8(static_cast<std::uint8_t>(event.payload.index()));
-        w.zigzag(static_cast<std::int64_t>(event.seq - state.prevSeq));
-        w.varint32(event.context);
-        putTime(w, event.time, state);
-        encode(w, p);
-        state.prevSeq = event.seq;
-        return static_cast<std::size_t>(w.end() - buffer.data());
-      },
-      event.payload);
-}
-
-void encodeTraceEvent(const Event& event, TraceRecordState& state, std::vector<std::uint8_t>& out) {
-  out.resize(encodeTraceEventAt(event, state, out, out.size()));
-}
-
-Result<std::vector<Event>> decodeTraceEvents(std::span<const std::uint8_t> bytes, std::uint64_t firstSeq,
-                                             std::uint32_t count, const std::string& where) {
-  ByteReader r(bytes);
-  // Every record takes at least 4 bytes (kind, seq, context, time), which bounds the reservation.
-  if (count > bytes.size() / 4) {
-    return makeError(ErrorKind::Corrupt, where + ": " + std::to_string(count) + " events cannot fit in " +
-                                             std::to_string(bytes.size()) + " payload bytes");
+// Writes the tag and, unless the record continues the previous one, seq delta, context and time.
+// Inlined into putEdge, where it is on the path of nearly every record.
+#if defined(__GNUC__)
+__attribute__((always_inline))
+#endif
+inline void putHeader(RecordWriter& w, const Event& event, std::uint8_t kindAndFlags, TraceRecordState& state) {
+  const std::uint64_t bits = std::bit_cast<std::uint64_t>(event.time);
+  if (event.seq == state.prevSeq + 1 && event.context == state.prevContext && bits == state.prevTimeBits) {
+    w.u8(kindAndFlags | kNext);
+  } else {
+    w.u8(kindAndFlags);
+    w.zigzag(static_cast<std::int64_t>(event.seq - state.prevSeq));
+    w.varint32(event.context);
+    putTime(w, event.time, bits, state);
+    state.prevContext = event.context;
+    state.prevTimeBits = bits;
   }
-  std::vector<Event> events;
-  events.reserve(count);
+  state.prevSeq = event.seq;
+}
+
+// The dominant record (~88% of a search's events), written without a per-field call: in a search
+// it is the record after a node_expanded or another edge of the same expansion, so the header is
+// the tag alone and `from` is left out; the verdict-dependent parts (`to`, the cost) are written
+// unconditionally and kept or not by the advance, which does not mispredict.
+std::uint8_t* putEdge(std::uint8_t* out, const Event& event, const EdgeGenerated& p, TraceRecordState& state) {
+  const std::uint64_t cost = std::bit_cast<std::uint64_t>(p.cost);
+  const bool sameFrom = p.from == state.node;
+  const bool sameCost = cost == state.edgeCost;
+  const bool sameMask = p.validityMask == state.edgeMask;
+  const bool noTo = p.to == kNoNode;
+  const bool wide = p.toState.heading > 15 || p.toState.speed > 15;
+  RecordWriter w(out);
+  putHeader(w, event,
+            static_cast<std::uint8_t>(3 | (sameFrom ? kEdgeFrom : 0) | (sameCost ? kEdgeCost : 0) |
+                                      (sameMask ? kEdgeMask : 0)),
+            state);
+  w.u8(static_cast<std::uint8_t>(static_cast<std::uint8_t>(p.verdict) | (noTo ? kEdgeNoTo : 0) |
+                                 (wide ? kEdgeWide : 0)));
+  if (!sameFrom) w.node(p.from);
+  std::uint8_t* toAt = w.end();
+  w.node(p.to);
+  w = RecordWriter(noTo ? toAt : w.end());
+  w.zigzag(static_cast<std::int64_t>(p.toState.x) - state.edgeX);
+  w.zigzag(static_cast<std::int64_t>(p.toState.y) - state.edgeY);
+  if (wide) {
+    w.u8(p.toState.heading);
+    w.u8(p.toState.speed);
+  } else {
+    w.u8(static_cast<std::uint8_t>(p.toState.heading | p.toState.speed << 4));
+  }
+  w.varint32(p.primitive);
+  if (!sameMask) w.varint32(p.validityMask);
+  std::uint8_t* end = w.end();
+  std::memcpy(end, &cost, 8);
+  end += sameCost ? 0 : 8;
+  state.node = p.from;
+  state.edgeTo = p.to;
+  state.edgeX = p.toState.x;
+  state.edgeY = p.toState.y;
+  state.edgeMask = p.validityMask;
+  state.edgeCost = cost;
+  return end;
+}
+
+std::uint8_t* putCostImproved(std::uint8_t* out, const Event& event, const NodeCostImproved& p,
+                              TraceRecordState& state) {
+  const bool fromEdge = p.node == state.edgeTo && p.parent == state.node;
+  RecordWriter w(out);
+  putHeader(w, event, static_cast<std::uint8_t>(4 | (fromEdge ? kCostEdge : 0) | (p.inOpen ? kCostOpen : 0)), state);
+  if (!fromEdge) {
+    w.node(p.node);
+    w.node(p.parent);
+  }
+  w.f64(p.g);
+  w.f64(p.h);
+  w.varint(p.perHypothesis.size());
+  for (double g : p.perHypothesis) w.f64(g);
+  return w.end();
+}
+
+// Every other kind: the header, then its fields as in version 1.
+template <class P>
+std::uint8_t* putPlain(std::uint8_t* out, const Event& event, const P& p, TraceRecordState& state) {
+  RecordWriter w(out);
+  putHeader(w, event, static_cast<std::uint8_t>(event.payload.index()), state);
+  encode(w, p);
+  if constexpr (std::is_same_v<P, NodeExpanded>) state.node = p.node;
+  return w.end();
+}
+
+// Bytes an edge record can take at most: header, edge byte, from, to, x, y, heading and speed,
+// primitive, mask, cost.
+constexpr std::size_t kEdgeBound = kRecordHeaderBound + 1 + 5 + 5 + 10 + 10 + 2 + 5 + 5 + 8;
+static_assert(kEdgeBound == kTraceEdgeRecordBound);
+
+// ---- decoding ------------------------------------------------------------------------------------
+
+template <std::size_t I>
+EventPayload decodeAlternative(ByteReader& r) {
+  std::variant_alternative_t<I, EventPayload> p;
+  decode(r, p);
+  return EventPayload{std::in_place_index<I>, std::move(p)};
+}
+
+using Decoder = EventPayload (*)(ByteReader&);
+template <std::size_t... I>
+constexpr std::array<Decoder, sizeof...(I)> makeDecoders(std::index_sequence<I...>) {
+  return {&decodeAlternative<I>...};
+}
+constexpr auto kDecoders = makeDecoders(std::make_index_sequence<kEventKindCount>{});
+
+Error recordError(const std::string& where, std::uint32_t i, std::size_t start, const ByteReader& r) {
+  return makeError(ErrorKind::Corrupt, where + ": event " + std::to_string(i) + " (record at payload offset " +
+                                           std::to_string(start) + "): " + r.error() + " at payload offset " +
+                                           std::to_string(r.errorPos()));
+}
+
+// Version 1: every record is kind, seq delta, context, time, fields.
+Result<std::vector<Event>> decodeV1(ByteReader& r, std::uint64_t firstSeq, std::uint32_t count, const std::string& where,
+                                    std::vector<Event>& events) {
   std::uint64_t prev = firstSeq;
   std::int64_t prevNs = 0;
   for (std::uint32_t i = 0; i < count; ++i) {
@@ -418,19 +490,182 @@ Result<std::vector<Event>> decodeTraceEvents(std::span<const std::uint8_t> bytes
     e.context = r.varint32("context");
     e.time = getTime(r, prevNs);
     if (r.ok()) e.payload = kDecoders[kind](r);
-    if (!r.ok()) {
-      return makeError(ErrorKind::Corrupt, where + ": event " + std::to_string(i) + " (record at payload offset " +
-                                               std::to_string(start) + "): " + r.error() + " at payload offset " +
-                                               std::to_string(r.errorPos()));
-    }
+    if (!r.ok()) return recordError(where, i, start, r);
     prev = e.seq;
     events.push_back(std::move(e));
+  }
+  return std::move(events);
+}
+
+LatticeState getStateDelta(ByteReader& r, const TraceRecordState& s, bool wide) {
+  LatticeState out;
+  const std::int64_t x = static_cast<std::int64_t>(s.edgeX) + r.zigzag();
+  const std::int64_t y = static_cast<std::int64_t>(s.edgeY) + r.zigzag();
+  if (x < INT32_MIN || x > INT32_MAX || y < INT32_MIN || y > INT32_MAX) r.fail("toState does not fit 32 bits");
+  out.x = static_cast<std::int32_t>(x);
+  out.y = static_cast<std::int32_t>(y);
+  if (wide) {
+    out.heading = r.u8();
+    out.speed = r.u8();
+  } else {
+    const std::uint8_t hs = r.u8();
+    out.heading = hs & 0x0F;
+    out.speed = hs >> 4;
+  }
+  return out;
+}
+
+Result<std::vector<Event>> decodeV2(ByteReader& r, std::uint64_t firstSeq, std::uint32_t count, const std::string& where,
+                                    std::vector<Event>& events) {
+  TraceRecordState s = traceChunkStart(firstSeq);
+  double time = 0.0;
+  for (std::uint32_t i = 0; i < count; ++i) {
+    const std::size_t start = r.pos();
+    const std::uint8_t tag = r.u8();
+    const std::uint8_t kind = tag & kKindMask;
+    Event e;
+    if (r.ok() && kind >= kEventKindCount) r.fail("unknown event kind " + std::to_string(kind));
+    const std::uint8_t flags = tag & 0xE0;
+    const std::uint8_t allowed = kind == 3 ? (kEdgeFrom | kEdgeCost | kEdgeMask) : kind == 4 ? (kCostEdge | kCostOpen) : 0;
+    if (r.ok() && (flags & ~allowed) != 0) r.fail("tag flags " + std::to_string(flags >> 5) + " not defined for kind " + std::to_string(kind));
+    if (tag & kNext) {
+      e.seq = s.prevSeq + 1;
+      e.context = s.prevContext;
+      e.time = time;
+    } else {
+      e.seq = s.prevSeq + static_cast<std::uint64_t>(r.zigzag());
+      e.context = r.varint32("context");
+      e.time = getTime(r, s.prevTimeNs);
+      s.prevContext = e.context;
+      time = e.time;
+    }
+    s.prevSeq = e.seq;
+    if (r.ok() && kind == 3) {
+      EdgeGenerated p;
+      const std::uint8_t b = r.u8();
+      if (r.ok() && ((b & 0x07) > kLastVerdict || (b & 0xE0) != 0)) r.fail("edge byte " + std::to_string(b) + " is out of range");
+      p.verdict = static_cast<EdgeVerdict>(b & 0x07);
+      p.from = (flags & kEdgeFrom) ? s.node : r.node("from");
+      p.to = (b & kEdgeNoTo) ? kNoNode : r.node("to");
+      p.toState = getStateDelta(r, s, (b & kEdgeWide) != 0);
+      const std::uint64_t prim = r.varint();
+      if (prim > 0xFFFF) r.fail("primitive does not fit 16 bits");
+      p.primitive = static_cast<std::uint16_t>(prim);
+      p.validityMask = (flags & kEdgeMask) ? s.edgeMask : r.varint32("validityMask");
+      p.cost = (flags & kEdgeCost) ? std::bit_cast<double>(s.edgeCost) : r.f64();
+      s.node = p.from;
+      s.edgeTo = p.to;
+      s.edgeX = p.toState.x;
+      s.edgeY = p.toState.y;
+      s.edgeMask = p.validityMask;
+      s.edgeCost = std::bit_cast<std::uint64_t>(p.cost);
+      e.payload = p;
+    } else if (r.ok() && kind == 4) {
+      NodeCostImproved p;
+      if (flags & kCostEdge) {
+        p.node = s.edgeTo;
+        p.parent = s.node;
+      } else {
+        p.node = r.node("node");
+        p.parent = r.node("parent");
+      }
+      p.g = r.f64();
+      p.h = r.f64();
+      p.inOpen = (flags & kCostOpen) != 0;
+      p.perHypothesis.resize(r.count(8, "perHypothesis"));
+      for (double& g : p.perHypothesis) g = r.f64();
+      e.payload = std::move(p);
+    } else if (r.ok()) {
+      e.payload = kDecoders[kind](r);
+      if (const auto* x = std::get_if<NodeExpanded>(&e.payload)) s.node = x->node;
+    }
+    if (!r.ok()) return recordError(where, i, start, r);
+    events.push_back(std::move(e));
+  }
+  return std::move(events);
+}
+
+}  // namespace
+
+TraceRecordState traceChunkStart(std::uint64_t firstSeq) {
+  TraceRecordState s;
+  s.prevSeq = firstSeq - 1;
+  return s;
+}
+
+std::size_t traceRecordBound(const Event& event) {
+  if (event.payload.index() == 3) return kEdgeBound;
+  return std::visit(
+      [](const auto& p) {
+        using P = std::decay_t<decltype(p)>;
+        if constexpr (std::is_same_v<P, EdgeGenerated>) {
+          return kEdgeBound;
+        } else {
+          return kRecordHeaderBound + bound(p);
+        }
+      },
+      event.payload);
+}
+
+std::uint8_t* encodeTraceEventTo(const Event& event, TraceRecordState& state, std::uint8_t* out) {
+  if (const auto* edge = std::get_if<EdgeGenerated>(&event.payload)) return putEdge(out, event, *edge, state);
+  return std::visit(
+      [&](const auto& p) {
+        using P = std::decay_t<decltype(p)>;
+        if constexpr (std::is_same_v<P, EdgeGenerated>) {
+          return putEdge(out, event, p, state);
+        } else if constexpr (std::is_same_v<P, NodeCostImproved>) {
+          return putCostImproved(out, event, p, state);
+        } else {
+          return putPlain(out, event, p, state);
+        }
+      },
+      event.payload);
+}
+
+std::size_t encodeTraceEventAt(const Event& event, TraceRecordState& state, std::vector<std::uint8_t>& buffer,
+                               std::size_t used) {
+  const std::size_t need = used + traceRecordBound(event);
+  if (buffer.size() < need) buffer.resize(std::max(need, 2 * buffer.size()));
+  return static_cast<std::size_t>(encodeTraceEventTo(event, state, buffer.data() + used) - buffer.data());
+}
+
+void encodeTraceEvent(const Event& event, TraceRecordState& state, std::vector<std::uint8_t>& out) {
+  out.resize(encodeTraceEventAt(event, state, out, out.size()));
+}
+
+Result<std::vector<Event>> decodeTraceEvents(std::span<const std::uint8_t> bytes, std::uint64_t firstSeq,
+                                             std::uint32_t count, const std::string& where, std::uint32_t version) {
+  if (version < kTraceOldestReadVersion || version > kTraceFormatVersion) {
+    return makeError(ErrorKind::Version, where + ": no decoder for format version " + std::to_string(version));
+  }
+  ByteReader r(bytes);
+  // Every record takes at least 1 byte (a version 2 tag; version 1 needs 4), which bounds the
+  // reservation.
+  if (count > bytes.size()) {
+    return makeError(ErrorKind::Corrupt, where + ": " + std::to_string(count) + " events cannot fit in " +
+                                             std::to_string(bytes.size()) + " payload bytes");
+  }
+  std::vector<Event> events;
+  events.reserve(count);
+  auto decoded = version == 1 ? decodeV1(r, firstSeq, count, where, events) : decodeV2(r, firstSeq, count, where, events);
+  if (!decoded) return decoded;
+  // Version 2 chunks may end in padding: zero bytes that make the frame end on an alignment
+  // boundary of the file.
+  if (version >= 2) {
+    const auto rest = bytes.subspan(r.pos());
+    const auto bad = std::find_if(rest.begin(), rest.end(), [](std::uint8_t b) { return b != 0; });
+    if (bad == rest.end()) return decoded;
+    return makeError(ErrorKind::Corrupt, where + ": byte " + std::to_string(*bad) + " after the " +
+                                             std::to_string(count) + " events is not padding (payload offset " +
+                                             std::to_string(r.pos() + static_cast<std::size_t>(bad - rest.begin())) +
+                                             ")");
   }
   if (!r.atEnd()) {
     return makeError(ErrorKind::Corrupt, where + ": " + std::to_string(r.remaining()) +
                                              " bytes left over after " + std::to_string(count) + " events");
   }
-  return events;
+  return decoded;
 }
 
 }  // namespace hyposcope

@@ -35,15 +35,16 @@ std::vector<std::uint8_t> encodeFileHeader(std::uint32_t version, const std::str
 }
 
 PackedPayload packPayload(std::span<const std::uint8_t> raw, bool compress, int level, void* zstdContext,
-                          std::vector<std::uint8_t>& scratch) {
+                          std::vector<std::uint8_t>& scratch, std::size_t offset) {
   if (compress && !raw.empty()) {
     // `scratch` only grows, so zstd's output needs no zero-filling once it has its size.
-    const std::size_t bound = ZSTD_compressBound(raw.size());
+    const std::size_t bound = offset + ZSTD_compressBound(raw.size());
     if (scratch.size() < bound) scratch.resize(bound);
     ZSTD_CCtx* ctx = zstdContext ? static_cast<ZSTD_CCtx*>(zstdContext) : ZSTD_createCCtx();
-    const std::size_t n = ZSTD_compressCCtx(ctx, scratch.data(), scratch.size(), raw.data(), raw.size(), level);
+    const std::size_t n =
+        ZSTD_compressCCtx(ctx, scratch.data() + offset, scratch.size() - offset, raw.data(), raw.size(), level);
     if (!zstdContext) ZSTD_freeCCtx(ctx);
-    if (!ZSTD_isError(n) && n < raw.size()) return {TraceCodec::Zstd, {scratch.data(), n}};
+    if (!ZSTD_isError(n) && n < raw.size()) return {TraceCodec::Zstd, {scratch.data() + offset, n}};
   }
   return {TraceCodec::Raw, raw};
 }
@@ -51,22 +52,20 @@ PackedPayload packPayload(std::span<const std::uint8_t> raw, bool compress, int 
 std::array<std::uint8_t, kTraceFrameHeaderSize> encodeFrameHeader(TraceFrameType type, const PackedPayload& payload,
                                                                   std::size_t rawSize, std::uint64_t firstSeq,
                                                                   std::uint32_t eventCount) {
-  std::vector<std::uint8_t> out;
-  out.reserve(kTraceFrameHeaderSize);
-  ByteWriter w(out);
-  w.bytes(kFrameMagic);
-  w.u8(static_cast<std::uint8_t>(type));
-  w.u8(static_cast<std::uint8_t>(payload.codec));
-  w.u16(0);
-  w.u32(static_cast<std::uint32_t>(rawSize));
-  w.u32(static_cast<std::uint32_t>(payload.stored.size()));
-  w.u64(firstSeq);
-  w.u32(eventCount);
-  w.u32(traceCrc32(payload.stored));
-  w.u32(traceCrc32(out));
-  std::array<std::uint8_t, kTraceFrameHeaderSize> header{};
-  std::memcpy(header.data(), out.data(), kTraceFrameHeaderSize);
-  return header;
+  std::array<std::uint8_t, kTraceFrameHeaderSize> h{};
+  auto put = [&h](std::size_t at, std::uint64_t v, int n) {
+    for (int i = 0; i < n; ++i) h[at + static_cast<std::size_t>(i)] = static_cast<std::uint8_t>(v >> (8 * i));
+  };
+  std::memcpy(h.data(), kFrameMagic, 4);
+  h[4] = static_cast<std::uint8_t>(type);
+  h[5] = static_cast<std::uint8_t>(payload.codec);
+  put(8, rawSize, 4);  // bytes 6..7 reserved, 0
+  put(12, payload.stored.size(), 4);
+  put(16, firstSeq, 8);
+  put(24, eventCount, 4);
+  put(28, traceCrc32(payload.stored), 4);
+  put(32, traceCrc32(std::span<const std::uint8_t>(h.data(), 32)), 4);
+  return h;
 }
 
 std::vector<std::uint8_t> encodeFrame(TraceFrameType type, std::span<const std::uint8_t> raw,
@@ -75,8 +74,10 @@ std::vector<std::uint8_t> encodeFrame(TraceFrameType type, std::span<const std::
   std::vector<std::uint8_t> scratch;
   const PackedPayload packed = packPayload(raw, compress, level, zstdContext, scratch);
   const auto header = encodeFrameHeader(type, packed, raw.size(), firstSeq, eventCount);
-  std::vector<std::uint8_t> out(header.begin(), header.end());
-  out.insert(out.end(), packed.stored.begin(), packed.stored.end());
+  // resize + memcpy: vector::insert trips a GCC 12 -Warray-bounds false positive here
+  std::vector<std::uint8_t> out(header.size() + packed.stored.size());
+  std::memcpy(out.data(), header.data(), header.size());
+  if (!packed.stored.empty()) std::memcpy(out.data() + header.size(), packed.stored.data(), packed.stored.size());
   return out;
 }
 
@@ -188,7 +189,7 @@ Result<std::vector<FooterEntry>> decodeFooter(std::span<const std::uint8_t> raw)
   const std::uint64_t total = r.u64();
   if (!r.ok()) return makeError(ErrorKind::Corrupt, "footer: " + r.error());
   if (kinds != kEventKindCount) {
-    return makeError(ErrorKind::Corrupt, "footer lists " + std::to_string(kinds) + " event kinds, version 1 has " +
+    return makeError(ErrorKind::Corrupt, "footer lists " + std::to_string(kinds) + " event kinds, the format has " +
                                              std::to_string(kEventKindCount));
   }
   const std::size_t entrySize = 20 + 4 * kEventKindCount;

@@ -48,13 +48,15 @@ struct FooterEntry {
                                                     std::uint64_t firstSeq, std::uint32_t eventCount,
                                                     bool compress, int level, void* zstdContext);
 // The same frame in two parts, for the writer's hot path: the payload as stored (zstd into
-// `scratch` when that is smaller, else `raw` itself, uncopied) and the 36-byte header for it.
+// `scratch` from byte `offset` on when that is smaller, else `raw` itself, uncopied) and the
+// 36-byte header for it (the writer keeps `offset` bytes in front for that header).
 struct PackedPayload {
   TraceCodec codec = TraceCodec::Raw;
   std::span<const std::uint8_t> stored;
 };
 [[nodiscard]] PackedPayload packPayload(std::span<const std::uint8_t> raw, bool compress, int level,
-                                        void* zstdContext, std::vector<std::uint8_t>& scratch);
+                                        void* zstdContext, std::vector<std::uint8_t>& scratch,
+                                        std::size_t offset = 0);
 [[nodiscard]] std::array<std::uint8_t, kTraceFrameHeaderSize> encodeFrameHeader(TraceFrameType type,
                                                                                 const PackedPayload& payload,
                                                                                 std::size_t rawSize,
@@ -76,6 +78,11 @@ struct PackedPayload {
 
 [[nodiscard]] std::vector<std::uint8_t> encodeBookmarks(const std::vector<TraceBookmark>& marks);
 [[nodiscard]] Result<std::vector<TraceBookmark>> decodeBookmarks(std::span<const std::uint8_t> raw);
+
+// traceCrc32Update by the portable table-driven path only, and whether traceCrc32Update uses
+// carry-less multiplication on this CPU (tests hold the two paths to each other).
+[[nodiscard]] std::uint32_t crc32ByTables(std::uint32_t crc, std::span<const std::uint8_t> bytes);
+[[nodiscard]] bool crc32UsesClmul();
 
 // Opaque zstd compression context owned by the writer.
 [[nodiscard]] void* newZstdContext();

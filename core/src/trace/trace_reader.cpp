@@ -62,7 +62,7 @@ struct TraceFile::State {
     auto raw = payloadAt(offset, h);
     if (!raw) return raw.error();
     return decodeTraceEvents(*raw, h.firstSeq, h.eventCount,
-                             "trace '" + name + "': chunk at offset " + std::to_string(offset));
+                             "trace '" + name + "': chunk at offset " + std::to_string(offset), version);
   }
 
   Result<void> readHeader();
@@ -85,11 +85,12 @@ Result<void> TraceFile::State::readHeader() {
   (void)r.bytes(8);
   version = r.u32();
   const std::uint32_t writerLen = r.u32();
-  if (version != kTraceFormatVersion) {
+  if (version < kTraceOldestReadVersion || version > kTraceFormatVersion) {
     return makeError(ErrorKind::Version, "trace '" + name + "': format version " + std::to_string(version) +
                                              (version > kTraceFormatVersion ? " is newer than" : " is not known to") +
-                                             " this reader (it reads version " + std::to_string(kTraceFormatVersion) +
-                                             "); written by a different hyposcope");
+                                             " this reader (it reads versions " +
+                                             std::to_string(kTraceOldestReadVersion) + " to " +
+                                             std::to_string(kTraceFormatVersion) + "); written by a different hyposcope");
   }
   if (writerLen > kTraceMaxWriterBytes) return corrupt(12, "writer string length " + std::to_string(writerLen));
   const std::uint64_t headerSize = sizeof fixed + writerLen + 4;

@@ -1,15 +1,19 @@
-// TraceFileSink: header and metadata at creation, one flushed frame per complete chunk, then the
-// footer index and the trailer at finish(). The planning thread encodes each event straight into
-// the open chunk's bytes (about 23 bytes an event, no copy of the Event); a full chunk goes to a
-// worker thread, which compresses, checksums, writes and flushes it and hands the buffer back for
-// reuse, so after the first few chunks recording allocates nothing (bench/bench_planner measures
-// the cost against no sink).
-#include <atomic>
-#include <condition_variable>
+// TraceFileSink: header and metadata at creation, one frame per complete chunk, then the footer
+// index and the trailer at finish(). Everything runs on the calling (planning) thread: each event
+// is encoded straight into the open chunk's bytes (about 23 bytes an event, no copy of the Event),
+// and a full chunk is checksummed and written with one write() behind its frame header, so it is
+// in the OS page cache before record() returns. No worker thread: on a machine with no idle CPU a
+// worker's time is taken from the planner all the same, and starting, waking and joining it cost
+// more than the writing (docs/trace_format.md, "What writing costs"). bench/bench_planner measures
+// the cost against no sink.
+#include <algorithm>
 #include <cstdio>
-#include <deque>
-#include <mutex>
-#include <thread>
+#include <cstring>
+#include <new>
+
+#if defined(__linux__)
+#include <sys/mman.h>
+#endif
 
 #include "hyposcope/build_info.hpp"
 #include "hyposcope/trace_codec.hpp"
@@ -22,12 +26,67 @@ using trace_detail::FooterEntry;
 
 namespace {
 
-// One chunk's encoded records on their way to the worker. `bytes.size()` is working space; the
-// records are bytes[0, used).
-struct ChunkJob {
-  std::vector<std::uint8_t> bytes;
-  std::size_t used = 0;
-  FooterEntry entry;
+// The open chunk's bytes. In 4 KiB pages a 128 KiB chunk costs 33 first-touch page faults, ~12 us
+// each on this project's VMs (0.4 ms a trace, measured); on Linux the buffer is one 2 MiB
+// anonymous mapping advised for a transparent huge page, which faults in once (~0.1 ms). Linux
+// places such mappings on a 2 MiB boundary (6.7 on); elsewhere, or without THP, the mapping still
+// faults only the pages a chunk touches. Plain memory when mmap is unavailable or fails.
+class ChunkBuffer {
+ public:
+  ChunkBuffer() = default;
+  ChunkBuffer(const ChunkBuffer&) = delete;
+  ChunkBuffer& operator=(const ChunkBuffer&) = delete;
+  ~ChunkBuffer() { release(); }
+
+  [[nodiscard]] std::uint8_t* data() const { return data_; }
+  [[nodiscard]] std::size_t capacity() const { return capacity_; }
+
+  // Room for at least `n` bytes; the first `keep` bytes are kept.
+  void reserve(std::size_t n, std::size_t keep) {
+    if (n <= capacity_) return;
+    const std::size_t size = std::max(n, std::max(kMapBytes, 2 * capacity_));
+    std::uint8_t* fresh = allocate(size);
+    if (keep > 0) std::memcpy(fresh, data_, keep);
+    release();
+    data_ = fresh;
+    capacity_ = size;
+  }
+
+ private:
+  static constexpr std::size_t kMapBytes = std::size_t{2} << 20;
+
+  std::uint8_t* allocate(std::size_t size) {
+#if defined(__linux__)
+    const std::size_t mapped = (size + kMapBytes - 1) / kMapBytes * kMapBytes;
+    void* p = mmap(nullptr, mapped, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
+    if (p != MAP_FAILED) {
+#if defined(MADV_HUGEPAGE)
+      (void)madvise(p, mapped, MADV_HUGEPAGE);  // advice only
+#endif
+      mapped_ = true;
+      return static_cast<std::uint8_t*>(p);
+    }
+#endif
+    mapped_ = false;
+    return new std::uint8_t[size];
+  }
+
+  void release() {
+    if (!data_) return;
+#if defined(__linux__)
+    if (mapped_) {
+      (void)munmap(data_, (capacity_ + kMapBytes - 1) / kMapBytes * kMapBytes);
+      data_ = nullptr;
+      return;
+    }
+#endif
+    delete[] data_;
+    data_ = nullptr;
+  }
+
+  std::uint8_t* data_ = nullptr;
+  std::size_t capacity_ = 0;
+  bool mapped_ = false;
 };
 
 }  // namespace
@@ -37,113 +96,89 @@ struct TraceFileSink::Impl {
   std::FILE* file = nullptr;
   TraceWriteOptions options;
   void* zstd = nullptr;
-  std::uint64_t offset = 0;  // bytes written so far (the worker's, once it runs)
+  std::uint64_t offset = 0;  // bytes written so far
   std::vector<FooterEntry> index;
-  std::vector<std::uint8_t> frame;  // the worker's compression buffer, reused
-  // The open chunk, filled by record() on the planning thread.
-  ChunkJob open;
+  // The open chunk: its frame header's place, then its records, bytes[kTraceFrameHeaderSize,
+  // used), so the chunk is written with its header in one call.
+  ChunkBuffer bytes;
+  std::size_t used = kTraceFrameHeaderSize;
+  FooterEntry entry;
+  // Raw chunks: the file offset the open chunk's frame must end at (padded up to it when the next
+  // record does not fit), a multiple of options.chunkBytes; no limit when compressing.
+  std::uint64_t limit = ~std::uint64_t{0};
+  std::vector<std::uint8_t> packed;  // a compressed chunk (compress = true), header first
   TraceRecordState state;
   std::uint64_t recorded = 0;
   bool finished = false;
-  std::optional<Error> error;  // guarded by errorMutex once the worker runs
-  mutable std::mutex errorMutex;
-  std::atomic<bool> failed{false};
-  std::atomic<std::size_t> chunks{0};
-  // Hand-off to the worker: complete chunks in order, and emptied buffers coming back.
-  std::deque<ChunkJob> queue;
-  std::vector<std::vector<std::uint8_t>> spare;
-  std::mutex queueMutex;
-  std::condition_variable queueReady;
-  bool stopping = false;
-  std::thread worker;
+  bool failed = false;
+  std::optional<Error> error;
 
   ~Impl() {
-    stopWorker();
     if (file) std::fclose(file);
     if (zstd) trace_detail::freeZstdContext(zstd);
   }
 
-  void stopWorker() {
-    if (!worker.joinable()) return;
-    {
-      std::lock_guard lock(queueMutex);
-      stopping = true;
-    }
-    queueReady.notify_one();
-    worker.join();
-  }
-
   void fail(ErrorKind kind, const std::string& what) {
-    std::lock_guard lock(errorMutex);
     if (!error) error = makeError(kind, "trace '" + path.string() + "': " + what);
     failed = true;
   }
 
-  [[nodiscard]] std::size_t initialChunkBytes() const {
-    return std::min<std::size_t>(options.chunkBytes, std::size_t{options.chunkEvents} * 32) + 1024;
-  }
-
-  // The planning thread's side: pass the open chunk to the worker and start the next one in a
-  // buffer the worker has finished with. One wake-up per chunk (~4096 events).
-  void handOff() {
-    if (open.entry.eventCount == 0) return;
-    std::vector<std::uint8_t> next;
-    {
-      std::lock_guard lock(queueMutex);
-      queue.push_back(std::move(open));
-      if (!spare.empty()) {
-        next = std::move(spare.back());
-        spare.pop_back();
-      }
-    }
-    queueReady.notify_one();
-    if (next.empty()) next.resize(initialChunkBytes());
-    open = ChunkJob{std::move(next), 0, FooterEntry{}};
-  }
-
-  // The worker: takes every chunk queued so far, writes them in order, returns their buffers.
-  void run() {
-    std::deque<ChunkJob> batch;
-    for (;;) {
-      {
-        std::unique_lock lock(queueMutex);
-        for (auto& job : batch) spare.push_back(std::move(job.bytes));
-        batch.clear();
-        queueReady.wait(lock, [&] { return stopping || !queue.empty(); });
-        if (queue.empty()) return;  // stopping, and everything handed over is written
-        batch.swap(queue);
-      }
-      for (auto& job : batch) writeChunk(job);
-    }
-  }
-
-  bool write(std::span<const std::uint8_t> bytes, bool flush = true) {
+  // The stream is unbuffered, so each call is one write() of whole frames.
+  bool write(std::span<const std::uint8_t> data) {
     if (failed) return false;
-    if (std::fwrite(bytes.data(), 1, bytes.size(), file) != bytes.size() || (flush && std::fflush(file) != 0)) {
+    if (std::fwrite(data.data(), 1, data.size(), file) != data.size()) {
       fail(ErrorKind::Io, "write failed at offset " + std::to_string(offset));
       return false;
     }
-    offset += bytes.size();
+    offset += data.size();
     return true;
   }
 
-  void writeChunk(ChunkJob& job) {
-    if (failed || job.entry.eventCount == 0) return;
-    if (job.used > kTraceMaxFramePayload) {
-      fail(ErrorKind::TooLarge, "a chunk of " + std::to_string(job.used) + " bytes exceeds the frame limit");
+  // The open chunk's first record: where its frame must end. A chunk ends at the next multiple
+  // of chunkBytes in the file (or the one after, when that is less than a quarter of chunkBytes
+  // away), so that, after the first one, every chunk is written as one whole, aligned block.
+  void startChunk(std::uint64_t seq) {
+    entry.firstSeq = seq;
+    state = traceChunkStart(seq);
+    if (options.compress || options.chunkBytes == 0) return;
+    const std::uint64_t unit = options.chunkBytes;
+    limit = (offset / unit + 1) * unit;
+    if (limit - offset < unit / 4) limit += unit;
+  }
+
+  // Writes the open chunk (if it holds any event) as one frame and starts the next one. With
+  // `pad`, a raw payload is padded with zero bytes so that the frame ends exactly at `limit`.
+  void closeChunk(bool pad) {
+    if (entry.eventCount == 0 || failed) return;
+    if (pad && !options.compress && offset + used < limit && limit - offset <= kTraceMaxFramePayload) {
+      const auto end = static_cast<std::size_t>(limit - offset);
+      bytes.reserve(end, used);
+      std::memset(bytes.data() + used, 0, end - used);
+      used = end;
+    }
+    const std::size_t rawSize = used - kTraceFrameHeaderSize;
+    if (rawSize > kTraceMaxFramePayload) {
+      fail(ErrorKind::TooLarge, "a chunk of " + std::to_string(rawSize) + " bytes exceeds the frame limit");
       return;
     }
-    job.entry.offset = offset;
-    const std::span<const std::uint8_t> raw{job.bytes.data(), job.used};
-    const trace_detail::PackedPayload packed = trace_detail::packPayload(raw, options.compress, options.zstdLevel,
-                                                                          zstd, frame);
-    const auto header = trace_detail::encodeFrameHeader(TraceFrameType::Events, packed, raw.size(),
-                                                        job.entry.firstSeq, job.entry.eventCount);
-    // Header and payload, then one flush: the chunk reaches the kernel whole or not at all
-    // before the next one starts, so a killed process leaves every chunk written so far readable.
-    if (!write(header, false) || !write(packed.stored)) return;
-    index.push_back(job.entry);
-    chunks = index.size();
+    const std::span<const std::uint8_t> raw{bytes.data() + kTraceFrameHeaderSize, rawSize};
+    trace_detail::PackedPayload payload{TraceCodec::Raw, raw};
+    std::uint8_t* frame = bytes.data();
+    if (options.compress) {
+      payload = trace_detail::packPayload(raw, true, options.zstdLevel, zstd, packed, kTraceFrameHeaderSize);
+      if (payload.codec == TraceCodec::Zstd) frame = packed.data();
+    }
+    const auto header = trace_detail::encodeFrameHeader(TraceFrameType::Events, payload, rawSize, entry.firstSeq,
+                                                        entry.eventCount);
+    std::memcpy(frame, header.data(), header.size());
+    entry.offset = offset;
+    // Header and payload in one write: the chunk reaches the kernel whole before the next one
+    // starts, so a killed process leaves every chunk written so far readable.
+    if (!write({frame, kTraceFrameHeaderSize + payload.stored.size()})) return;
+    index.push_back(entry);
+    entry = FooterEntry{};
+    used = kTraceFrameHeaderSize;
+    limit = ~std::uint64_t{0};
   }
 };
 
@@ -158,55 +193,63 @@ Result<std::unique_ptr<TraceFileSink>> TraceFileSink::create(const std::filesyst
   auto impl = std::make_unique<Impl>();
   impl->path = path;
   impl->options = options;
+  // An existing regular file is replaced, not truncated in place: on ext4 (auto_da_alloc)
+  // truncating a file written moments before makes the kernel start writing it back when it is
+  // closed, and the next truncation wait for that I/O (~5 ms measured here, per run of a loop that
+  // rewrites one trace). A symbolic link is followed, as fopen does.
+  std::error_code ec;
+  if (std::filesystem::is_regular_file(std::filesystem::symlink_status(path, ec))) std::filesystem::remove(path, ec);
   impl->file = std::fopen(path.string().c_str(), "wb");
   if (!impl->file) return makeError(ErrorKind::Io, "trace '" + path.string() + "': cannot create the file");
+  // Unbuffered: every frame is handed to the kernel in one call as soon as it is complete, with
+  // no stdio copy and no stdio buffer to allocate.
+  std::setvbuf(impl->file, nullptr, _IONBF, 0);
   if (options.compress) impl->zstd = trace_detail::newZstdContext();
-  impl->open.bytes.resize(impl->initialChunkBytes());
+  impl->bytes.reserve(kTraceFrameHeaderSize + options.chunkBytes + kTraceEdgeRecordBound, 0);
 
   const std::string json = metadata.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
   const std::vector<std::uint8_t> raw(json.begin(), json.end());
   if (raw.size() > kTraceMaxFramePayload) {
     return makeError(ErrorKind::TooLarge, "trace '" + path.string() + "': metadata exceeds the frame limit");
   }
-  if (!impl->write(trace_detail::encodeFileHeader(kTraceFormatVersion, buildInfoString())) ||
-      !impl->write(trace_detail::encodeFrame(TraceFrameType::Metadata, raw, 0, 0, options.compress,
-                                             options.zstdLevel, impl->zstd))) {
-    return *impl->error;
-  }
-  Impl* self = impl.get();
-  impl->worker = std::thread([self] { self->run(); });
+  std::vector<std::uint8_t> start = trace_detail::encodeFileHeader(kTraceFormatVersion, buildInfoString());
+  const auto frame = trace_detail::encodeFrame(TraceFrameType::Metadata, raw, 0, 0, options.compress,
+                                               options.zstdLevel, impl->zstd);
+  start.insert(start.end(), frame.begin(), frame.end());
+  if (!impl->write(start)) return *impl->error;
   return std::unique_ptr<TraceFileSink>(new TraceFileSink(std::move(impl)));
 }
 
 void TraceFileSink::record(const Event& event) {
   Impl& m = *impl_;
   if (m.finished || m.failed) return;
-  FooterEntry& entry = m.open.entry;
-  if (entry.eventCount == 0) {
-    entry.firstSeq = event.seq;
-    m.state = TraceRecordState{event.seq, 0};
-  }
-  m.open.used = encodeTraceEventAt(event, m.state, m.open.bytes, m.open.used);
+  // A record that might not fit before the chunk's end closes the chunk first (every edge has
+  // the same bound, so the common case is a comparison).
+  const std::size_t bound = event.payload.index() == 3 ? kTraceEdgeRecordBound : traceRecordBound(event);
+  if (m.entry.eventCount > 0 && m.offset + m.used + bound > m.limit) m.closeChunk(true);
+  FooterEntry& entry = m.entry;
+  if (entry.eventCount == 0) m.startChunk(event.seq);
+  m.bytes.reserve(m.used + bound, m.used);
+  m.used = static_cast<std::size_t>(encodeTraceEventTo(event, m.state, m.bytes.data() + m.used) - m.bytes.data());
   ++entry.eventCount;
   ++entry.kindCounts[event.payload.index()];
   ++m.recorded;
-  // A complete chunk goes to the worker, which writes and flushes it.
-  if (entry.eventCount >= m.options.chunkEvents || m.open.used >= m.options.chunkBytes) m.handOff();
+  if (entry.eventCount >= m.options.chunkEvents) m.closeChunk(false);
 }
 
 void TraceFileSink::finish() {
   Impl& m = *impl_;
   if (m.finished) return;
   m.finished = true;
-  m.handOff();  // the last, partial chunk
-  m.stopWorker();
+  m.closeChunk(false);  // the last, partial chunk
   const std::uint64_t footerOffset = m.offset;
-  auto footer = trace_detail::encodeFooter(m.index);
+  const auto footer = trace_detail::encodeFooter(m.index);
   if (footer.size() > kTraceMaxFramePayload) m.fail(ErrorKind::TooLarge, "footer exceeds the frame limit");
-  if (m.write(trace_detail::encodeFrame(TraceFrameType::Footer, footer, 0, 0, m.options.compress,
-                                        m.options.zstdLevel, m.zstd))) {
-    (void)m.write(trace_detail::encodeTrailer({footerOffset, 0}));
-  }
+  std::vector<std::uint8_t> end = trace_detail::encodeFrame(TraceFrameType::Footer, footer, 0, 0, m.options.compress,
+                                                            m.options.zstdLevel, m.zstd);
+  const auto trailer = trace_detail::encodeTrailer({footerOffset, 0});
+  end.insert(end.end(), trailer.begin(), trailer.end());
+  (void)m.write(end);
   if (m.file && std::fclose(m.file) != 0) m.fail(ErrorKind::Io, "close failed");
   m.file = nullptr;
 }
@@ -217,12 +260,11 @@ Result<void> TraceFileSink::close() {
 }
 
 Result<void> TraceFileSink::status() const {
-  std::lock_guard lock(impl_->errorMutex);
   if (impl_->error) return *impl_->error;
   return {};
 }
 
 std::uint64_t TraceFileSink::eventsRecorded() const { return impl_->recorded; }
-std::size_t TraceFileSink::chunksWritten() const { return impl_->chunks; }
+std::size_t TraceFileSink::chunksWritten() const { return impl_->index.size(); }
 
 }  // namespace hyposcope
