@@ -374,6 +374,7 @@ int runFigure(const Argv& argv) {
     }
     scene.legend.entries.push_back({pal.start, "start", LegendKind::Marker});
     scene.legend.entries.push_back({pal.goal, "goal", LegendKind::Patch});
+    scene.legend.corner = LegendCorner::Auto;  // the goal often sits where TopRight would be
   }
   const auto wh = size ? *size : suggestedImageSize(scene, 700);
   return writeScene("figure", scene, wh.first, wh.second, *out);

@@ -354,6 +354,38 @@ double textWidthPx(const std::string& text, float sizePx) {
 
 double textHeightPx(float sizePx) { return 8.0 * textScale(sizePx); }
 
+namespace {
+// Points of the panel's visible lines and markers (a marker counts once per pixel of its radius,
+// so covering the start or goal weighs like covering a stretch of path) inside `box`.
+std::size_t coveredPrimitives(const Panel& panel, const ViewTransform& t, const PixelRect& box) {
+  std::size_t n = 0;
+  for (const Layer& layer : panel.layers) {
+    if (!layer.visible || layer.name == "expansions" || layer.name == "reroute_search") continue;
+    if (const auto* lines = std::get_if<PolylineLayer>(&layer.content)) {
+      for (const Point2& q : lines->points()) {
+        const auto px = t.toPixel(q);
+        n += box.contains(px[0], px[1]) ? 1 : 0;
+      }
+    } else if (const auto* points = std::get_if<PointLayer>(&layer.content)) {
+      for (const Marker& m : points->markers) {
+        const auto px = t.toPixel(m.position);
+        const double r = m.radiusPx;
+        const PixelRect grown{box.x - r, box.y - r, box.width + 2 * r, box.height + 2 * r};
+        if (grown.contains(px[0], px[1])) n += 1 + static_cast<std::size_t>(r);
+      }
+    } else if (const auto* polys = std::get_if<PolygonLayer>(&layer.content)) {
+      for (const Polygon& poly : polys->polygons) {
+        for (const Point2& q : poly.points) {
+          const auto px = t.toPixel(q);
+          n += box.contains(px[0], px[1]) ? 1 : 0;
+        }
+      }
+    }
+  }
+  return n;
+}
+}  // namespace
+
 std::optional<LegendLayout> legendLayout(const Scene& scene, const std::vector<PanelLayout>& panels) {
   if (!scene.legend.visible || scene.legend.entries.empty() || panels.empty()) return std::nullopt;
   const PixelRect& vp = panels.back().viewport;
@@ -365,10 +397,25 @@ std::optional<LegendLayout> legendLayout(const Scene& scene, const std::vector<P
   LegendLayout l;
   const double w = pad + swatchW + gap + maxText + pad;
   const double h = 2 * pad + rowH * static_cast<double>(scene.legend.entries.size()) - 4.0;
-  const LegendCorner c = scene.legend.corner;
-  const bool right = c == LegendCorner::TopRight || c == LegendCorner::BottomRight;
-  const bool bottom = c == LegendCorner::BottomRight || c == LegendCorner::BottomLeft;
-  l.box = {right ? vp.x + vp.width - w - 6.0 : vp.x + 6.0, bottom ? vp.y + vp.height - h - 6.0 : vp.y + 6.0, w, h};
+  auto boxAt = [&](LegendCorner c) {
+    const bool right = c == LegendCorner::TopRight || c == LegendCorner::BottomRight;
+    const bool bottom = c == LegendCorner::BottomRight || c == LegendCorner::BottomLeft;
+    return PixelRect{right ? vp.x + vp.width - w - 6.0 : vp.x + 6.0, bottom ? vp.y + vp.height - h - 6.0 : vp.y + 6.0, w, h};
+  };
+  LegendCorner corner = scene.legend.corner;
+  if (corner == LegendCorner::Auto) {
+    corner = LegendCorner::TopRight;
+    std::size_t least = std::numeric_limits<std::size_t>::max();
+    for (LegendCorner c : {LegendCorner::TopRight, LegendCorner::TopLeft, LegendCorner::BottomRight, LegendCorner::BottomLeft}) {
+      if (c == LegendCorner::BottomLeft && scene.panels.back().scaleBar) continue;
+      const std::size_t covered = coveredPrimitives(scene.panels.back(), panels.back().transform, boxAt(c));
+      if (covered < least) {
+        least = covered;
+        corner = c;
+      }
+    }
+  }
+  l.box = boxAt(corner);
   for (std::size_t i = 0; i < scene.legend.entries.size(); ++i) {
     const double y = l.box.y + pad + rowH * static_cast<double>(i);
     const double th = textHeightPx(size);

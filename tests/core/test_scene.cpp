@@ -295,6 +295,54 @@ TEST(Scene, LegendSitsInsideTheLastPanel) {
   EXPECT_FALSE(legendLayout(s, panels));
 }
 
+TEST(Scene, AutoLegendAvoidsTheLinesAndMarkers) {
+  Scene s;
+  Panel p;
+  p.region = Bounds2{0, 0, 10, 10};
+  s.panels = {p};
+  s.legend.entries = {{{0, 170, 0, 255}, "solution", LegendKind::Line}};
+  s.legend.corner = LegendCorner::Auto;
+  const auto panels = layoutPanels(s, 200, 200);
+  const PixelRect& vp = panels[0].viewport;
+  auto corner = [&](const Scene& scene) {
+    const auto l = legendLayout(scene, panels).value();
+    const bool right = l.box.x - vp.x > vp.x + vp.width - (l.box.x + l.box.width);
+    const bool bottom = l.box.y - vp.y > vp.y + vp.height - (l.box.y + l.box.height);
+    return std::string(bottom ? "bottom" : "top") + (right ? "-right" : "-left");
+  };
+  EXPECT_EQ(corner(s), "top-right") << "an empty panel keeps the first corner";
+  // A marker (the goal) in the top right corner moves the legend to the top left.
+  PointLayer goal;
+  goal.markers.push_back({{9.5, 9.5}, 6.0f});
+  s.panels[0].layers.push_back({"start_goal", true, goal});
+  EXPECT_EQ(corner(s), "top-left");
+  // A path along the top edge moves it to the bottom right (bottom left holds the scale bar).
+  PolylineLayer path;
+  std::vector<Point2> pts;
+  for (int i = 0; i <= 100; ++i) pts.push_back({i * 0.1, 9.5});
+  path.addPolyline(pts);
+  s.panels[0].layers.push_back({"solution", true, path});
+  EXPECT_EQ(corner(s), "bottom-right");
+  // The search tree does not count: it fills the map wherever the legend goes.
+  Scene tree = s;
+  PolylineLayer expansions;
+  std::vector<Point2> low;
+  for (int i = 0; i <= 100; ++i) low.push_back({i * 0.1, 0.5});
+  expansions.addPolyline(low);
+  tree.panels[0].layers.push_back({"expansions", true, expansions});
+  EXPECT_EQ(corner(tree), "bottom-right");
+  // A dense path in the bottom right leaves the top left, which covers less of the top path;
+  // without a scale bar the empty bottom left wins.
+  PolylineLayer corner2;
+  std::vector<Point2> dense;
+  for (int i = 0; i <= 200; ++i) dense.push_back({8.0 + i * 0.01, 0.5});
+  corner2.addPolyline(dense);
+  s.panels[0].layers.push_back({"solution", true, corner2});
+  EXPECT_EQ(corner(s), "top-left");
+  s.panels[0].scaleBar = false;
+  EXPECT_EQ(corner(s), "bottom-left");
+}
+
 TEST(Scene, LabelAlignment) {
   ViewTransform t{1.0, 0.0, 100.0};
   TextLabel lab;

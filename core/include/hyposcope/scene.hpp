@@ -217,7 +217,11 @@ struct LegendEntry {
   LegendKind kind = LegendKind::Line;
 };
 
-enum class LegendCorner : std::uint8_t { TopRight, TopLeft, BottomRight, BottomLeft };
+// Auto: the corner of the last panel whose legend box covers the least of its lines and markers
+// (the search trees "expansions" and "reroute_search" not counted: they fill the map), the first
+// of TopRight, TopLeft, BottomRight, BottomLeft on a tie; BottomLeft only when the panel has no
+// scale bar there.
+enum class LegendCorner : std::uint8_t { TopRight, TopLeft, BottomRight, BottomLeft, Auto };
 
 struct Legend {
   std::vector<LegendEntry> entries;
