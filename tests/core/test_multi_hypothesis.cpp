@@ -183,8 +183,9 @@ TEST(MultiHypothesis, GoalEdgeCostSitsBetweenShAndVeh) {
 // straight through it, VEH goes round below it with its footprint clear, and the multi-hypothesis
 // trajectory is the compromise the paper draws: it crosses the wall's lower edge, far less deep
 // than SH's, because the secondary hypothesis's reroute from a divergence point near that edge is
-// cheap. GEGRH shows it; GEH does not on this lattice (docs/algorithms.md, "What the goal-edge
-// case shows here"), and the test says so rather than leave it out.
+// cheap. GEGRH shows it; GEH does not in this one-route world (docs/algorithms.md, "What the
+// goal-edge case shows here"), and the test says so rather than leave it out; GEH shows it where
+// the routes differ (GoalEdgeFigureGehCutsTheEdgeWhenRoutesDiffer below).
 constexpr double kWallX0 = 22.0, kWallX1 = 30.0, kWallY0 = 6.0, kWallY1 = 24.0;  // open below y = 6
 
 Problem goalEdgeWall() {
@@ -238,20 +239,96 @@ TEST(MultiHypothesis, GoalEdgeFigureCrossesTheObstacleEdgeNotItsMiddle) {
   EXPECT_NEAR(heightAboveEdge(geh), sh_h, 0.3);
 }
 
-// The shipped example (datasets/examples/goal_edge, ROS maps drawn by a script) is the same world:
-// every mode plans the same trajectory there as on the world built above.
-TEST(MultiHypothesis, GoalEdgeExampleFileIsTheTestedWorld) {
-  auto file = readProblem(std::filesystem::path(HYPOSCOPE_SOURCE_DIR) / "datasets/examples/goal_edge/goal_edge.json");
-  ASSERT_TRUE(file.ok()) << file.error().describe();
-  EXPECT_EQ(file->planner.initialEpsilon, 1.0);
-  EXPECT_EQ(file->planner.timeLimit, 0.0);
-  const Problem built = goalEdgeWall();
-  for (Mode m : {Mode::SH, Mode::VEH, Mode::GEGRH}) {
-    const SolveResult a = solve(m, *file);
-    const SolveResult b = solve(m, built);
-    ASSERT_EQ(a.status, SolveStatus::Optimal) << modeName(m) << ": " << a.message;
-    EXPECT_NEAR(a.pathDuration, b.pathDuration, 1e-6) << modeName(m);
-    EXPECT_EQ(a.path, b.path) << modeName(m);
+// GEH's goal-edge figure. On this lattice GEH chooses only between candidates that reach the goal
+// along different lattice paths (above: every goal state of the open world is reached cheapest
+// along the straight line, so every candidate shares one divergence point). The paper's grid
+// gets such paths from ties; here a block that both maps have, ahead of the wall, makes two
+// routes: over the block (cheaper in the primary, through the wall's upper half) and under it
+// (into the wall's lower edge). SH takes the upper route, VEH the lower one below the wall, and
+// GEH, after evaluating candidates from both routes, the lower route across the wall's edge.
+constexpr double kBlockX0 = 10.0, kBlockX1 = 16.0, kBlockY0 = 7.5, kBlockY1 = 16.0;
+
+Problem goalEdgeRoutes() {
+  CostMap primary = blankMap(48.0, 24.0);
+  fillBox(primary, kBlockX0, kBlockY0, kBlockX1, kBlockY1);
+  CostMap secondary = primary;
+  fillBox(secondary, kWallX0, kWallY0, kWallX1, kWallY1);
+  Problem p = makeProblem({primary, secondary}, {3.0, 12.0, 0.0, 1.0}, 44.0, 12.0, 1.5);
+  p.vehicle.maxSpeed = 2.0;
+  p.lattice.speedLevels = {0.5, 1.0, 2.0};
+  return p;
+}
+
+TEST(MultiHypothesis, GoalEdgeFigureGehCutsTheEdgeWhenRoutesDiffer) {
+  const double wx0 = kWallX0, wx1 = kWallX1, wy0 = kWallY0, wy1 = kWallY1;
+  const Problem p = goalEdgeRoutes();
+  auto space = SearchSpace::build(p).value();
+  auto heightAboveEdge = [&](const SolveResult& r) {
+    double most = -kInfiniteCost;
+    for (const auto& q : r.trajectory) {
+      if (q.x >= wx0 && q.x <= wx1) most = std::max(most, q.y - wy0);
+    }
+    return most;
+  };
+  RecordingSink gehSink;
+  const SolveResult sh = solve(Mode::SH, p);
+  const SolveResult veh = solve(Mode::VEH, p);
+  const SolveResult geh = solve(Mode::GEH, p, 1.0, &gehSink);
+  for (const auto* r : {&sh, &veh, &geh}) {
+    ASSERT_EQ(r->status, SolveStatus::Optimal) << r->message;
+    EXPECT_EQ(invalidJoins(space, r->path, 1u), 0) << "every final trajectory is valid in the primary map";
+  }
+  const double shH = heightAboveEdge(sh);
+  EXPECT_GT(shH, 0.5 * (wy1 - wy0)) << "SH drives over the block and through the wall's upper half";
+  EXPECT_GT(minDistanceToBox(veh.trajectory, wx0, wy0, wx1, wy1), 0.7) << "VEH keeps its footprint clear";
+  // GEH: nearer the wall than VEH (its trajectory enters the wall's box), through its lower edge.
+  EXPECT_EQ(minDistanceToBox(geh.trajectory, wx0, wy0, wx1, wy1), 0.0);
+  EXPECT_GT(heightAboveEdge(geh), 0.0);
+  EXPECT_LT(heightAboveEdge(geh), 0.2 * shH) << "GEH crosses the wall at its edge, not where SH does";
+  EXPECT_GT(geh.pathDuration, sh.pathDuration);
+  EXPECT_LT(geh.pathDuration, veh.pathDuration);
+  EXPECT_GT(geh.searchCost, sh.searchCost);
+  EXPECT_LT(geh.searchCost, veh.searchCost);
+  // How it got there, from the recorded events: GEH evaluated candidates with different
+  // divergence points, the first evaluated candidate (SH's route) cost more than the solution,
+  // and the solution is the cheapest evaluated candidate.
+  std::set<NodeId> divergences;
+  for (const auto& [i, d] : eventsOf<DivergenceFound>(gehSink)) divergences.insert(d->divergenceNode);
+  EXPECT_GE(divergences.size(), 2u);
+  const auto updates = eventsOf<GoalEdgeCostUpdated>(gehSink);
+  ASSERT_FALSE(updates.empty());
+  EXPECT_GT(updates.front().second->cost, geh.searchCost + 0.1);
+  double cheapest = kInfiniteCost;
+  for (const auto& [i, u] : updates) {
+    if (u->candidate != kNoNode) cheapest = std::min(cheapest, u->cost);
+  }
+  EXPECT_NEAR(cheapest, geh.searchCost, 1e-9);
+  // GEGRH reaches the same compromise here.
+  const SolveResult gegrh = solve(Mode::GEGRH, p);
+  ASSERT_EQ(gegrh.status, SolveStatus::Optimal) << gegrh.message;
+  EXPECT_GT(heightAboveEdge(gegrh), 0.0);
+  EXPECT_LT(heightAboveEdge(gegrh), 0.2 * shH);
+  EXPECT_LE(gegrh.searchCost, geh.searchCost + 1e-9);
+}
+
+// The shipped examples (datasets/examples/goal_edge*, ROS maps drawn by draw_maps.py there) are
+// the worlds built above: every mode plans the same trajectory on the file as on the world.
+TEST(MultiHypothesis, GoalEdgeExampleFilesAreTheTestedWorlds) {
+  const auto dir = std::filesystem::path(HYPOSCOPE_SOURCE_DIR) / "datasets/examples";
+  const std::pair<const char*, Problem> cases[] = {{"goal_edge/goal_edge.json", goalEdgeWall()},
+                                                   {"goal_edge_routes/goal_edge_routes.json", goalEdgeRoutes()}};
+  for (const auto& [name, built] : cases) {
+    auto file = readProblem(dir / name);
+    ASSERT_TRUE(file.ok()) << file.error().describe();
+    EXPECT_EQ(file->planner.initialEpsilon, 1.0) << name;
+    EXPECT_EQ(file->planner.timeLimit, 0.0) << name;
+    for (Mode m : {Mode::SH, Mode::VEH, Mode::GEH, Mode::GEGRH}) {
+      const SolveResult a = solve(m, *file);
+      const SolveResult b = solve(m, built);
+      ASSERT_EQ(a.status, SolveStatus::Optimal) << name << " " << modeName(m) << ": " << a.message;
+      EXPECT_NEAR(a.pathDuration, b.pathDuration, 1e-6) << name << " " << modeName(m);
+      EXPECT_EQ(a.path, b.path) << name << " " << modeName(m);
+    }
   }
 }
 
