@@ -332,6 +332,70 @@ TEST(MultiHypothesis, GoalEdgeExampleFilesAreTheTestedWorlds) {
   }
 }
 
+// The failed-reroute policy (docs/algorithms.md, "The Rerouter"). A wall across the whole
+// secondary map leaves that hypothesis no way to the goal: every reroute fails, the hypothesis is
+// charged the path's own (colliding) cost plus failed_reroute_penalty, and the mean is taken as
+// usual, so the solution's averaged cost is SH's plus half the penalty.
+TEST(MultiHypothesis, FailedRerouteChargesThePenalty) {
+  CostMap open = blankMap(40.0, 16.0);
+  CostMap walled = open;
+  fillBox(walled, 18.0, 0.0, 22.0, 16.0);
+  Problem secondaryWalled = makeProblem({open, walled}, {3.0, 8.0, 0.0, 1.0}, 36.0, 8.0, 1.5);
+  secondaryWalled.planner.rerouteMaxExpansions = 1000;
+  const SolveResult sh = solve(Mode::SH, secondaryWalled);
+  ASSERT_EQ(sh.status, SolveStatus::Optimal);
+  for (Mode m : {Mode::GEH, Mode::GEGRH}) {
+    for (double penalty : {4.0, 10.0}) {
+      Problem p = secondaryWalled;
+      p.planner.failedReroutePenalty = penalty;
+      RecordingSink sink;
+      const SolveResult r = solve(m, p, 1.0, &sink);
+      ASSERT_EQ(r.status, SolveStatus::Optimal) << modeName(m) << ": " << r.message;
+      EXPECT_GT(r.stats.failedReroutes, 0u) << modeName(m);
+      EXPECT_EQ(r.stats.failedReroutes, r.stats.reroutes) << modeName(m) << ": no reroute can succeed";
+      for (const auto& [i, f] : eventsOf<RerouteFinished>(sink)) EXPECT_FALSE(f->success);
+      const auto updates = eventsOf<GoalEdgeCostUpdated>(sink);
+      ASSERT_FALSE(updates.empty());
+      for (const auto& [i, u] : updates) {
+        ASSERT_EQ(u->perHypothesisCost.size(), 2u);
+        // Same terrain in both maps: the colliding path costs in the secondary what it costs in
+        // the primary, plus the penalty; the goal-edge cost is the mean.
+        EXPECT_NEAR(u->perHypothesisCost[1], u->perHypothesisCost[0] + penalty, 1e-6) << modeName(m);
+        EXPECT_NEAR(u->cost, (u->perHypothesisCost[0] + u->perHypothesisCost[1]) / 2.0, 1e-9);
+        EXPECT_NE(u->candidate, kNoNode) << "the primary trajectory is valid: the candidate stays";
+      }
+      if (m == Mode::GEH) {
+        // GEH keeps SH's line; GEGRH's revisions may settle on a longer primary path.
+        EXPECT_NEAR(r.pathDuration, sh.pathDuration, 1e-6);
+        EXPECT_NEAR(r.searchCost, sh.pathDuration + penalty / 2.0, 1e-6) << "penalty " << penalty;
+      } else {
+        EXPECT_GE(r.searchCost, sh.pathDuration + penalty / 2.0 - 1e-6) << "penalty " << penalty;
+      }
+      EXPECT_EQ(invalidJoins(SearchSpace::build(p).value(), r.path, 1u), 0);
+    }
+  }
+}
+
+// The other way round: the wall only in the primary. SH has no path; the multi-hypothesis modes
+// reach the goal through the secondary, but no primary reroute gets past the wall, so every
+// candidate is dropped and there is no solution either.
+TEST(MultiHypothesis, FailedPrimaryRerouteDropsTheCandidate) {
+  CostMap open = blankMap(40.0, 16.0);
+  CostMap walled = open;
+  fillBox(walled, 18.0, 0.0, 22.0, 16.0);
+  Problem primaryWalled = makeProblem({walled, open}, {3.0, 8.0, 0.0, 1.0}, 36.0, 8.0, 1.5);
+  primaryWalled.planner.rerouteMaxExpansions = 3000;
+  EXPECT_EQ(solve(Mode::SH, primaryWalled).status, SolveStatus::NoPath);
+  for (Mode m : {Mode::GEH, Mode::GEGRH}) {
+    RecordingSink sink;
+    const SolveResult r = solve(m, primaryWalled, 1.0, &sink);
+    EXPECT_EQ(r.status, SolveStatus::NoPath) << modeName(m) << ": " << r.message;
+    const auto updates = eventsOf<GoalEdgeCostUpdated>(sink);
+    ASSERT_FALSE(updates.empty()) << modeName(m) << ": the goal is reached through the secondary";
+    for (const auto& [i, u] : updates) EXPECT_EQ(u->candidate, kNoNode) << modeName(m);
+  }
+}
+
 TEST(MultiHypothesis, PropertiesOver200GeneratedProblems) {
   int solved = 0;
   for (std::uint64_t seed = 500; seed < 700; ++seed) {
