@@ -217,9 +217,9 @@ bool Engine::improvePath() {
 SolveResult Engine::run() {
   SolveResult result;
   space_.prepareHeuristic(freeSpace_);
-  if (multiHypothesis()) {
-    for (std::size_t h = 0; h < hyps_; ++h) space_.prepareHeuristicFor(h);  // for goal reroutes in h
-  }
+  // The per-hypothesis heuristics that goal reroutes use are prepared by the first goal reroute
+  // in each hypothesis (Engine::reroute): a 2D search over the map each, which on small problems
+  // cost more than the whole search when prepared up front for every hypothesis.
   const LatticeState startState = space_.startState();
   const NodeId start = nodeFor(startState);
   Node& s = nodes_[start];

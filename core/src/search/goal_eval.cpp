@@ -41,6 +41,7 @@ RerouteResult Engine::reroute(std::size_t h, NodeId fromNode, const LatticeState
   req.targetNode = targetNode;
   req.epsilon = epsilon_;
   req.maxExpansions = params_.rerouteMaxExpansions;
+  if (!target) space_.prepareHeuristicFor(h);  // once per hypothesis, outside the reroute's budget
   const auto now = std::chrono::steady_clock::now();
   if (stop_.deadline == std::chrono::steady_clock::time_point::max()) {
     req.deadline = stop_.deadline;
