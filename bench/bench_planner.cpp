@@ -25,6 +25,7 @@
 #include <chrono>
 #include <cstdio>
 #include <cstring>
+#include <cstdlib>
 #include <ctime>
 #include <iostream>
 #include <map>
@@ -235,7 +236,7 @@ int main(int argc, char** argv) {
   std::printf("method: variants interleaved per problem in rotating order; ratios are medians of paired runs\n");
 
   // One file per process: other sessions on the machine may run this benchmark at the same time.
-  const std::string traceFile = "/tmp/hyposcope_bench_planner_" + std::to_string(::getpid()) + ".hpstrace";
+  const std::string traceFile = std::getenv("HS_PATH") ? std::string(std::getenv("HS_PATH")) : "/tmp/hyposcope_bench_planner_" + std::to_string(::getpid()) + ".hpstrace";
   for (std::size_t hyps : hypsList) {
     // Untraced planning time and path duration per mode, for the mode-against-mode ratios.
     std::map<Mode, std::pair<double, double>> modeMeans;
@@ -306,7 +307,7 @@ int main(int argc, char** argv) {
             run.timeLimited = res.status == SolveStatus::TimeLimitWithSolution ||
                               res.status == SolveStatus::TimeLimitNoSolution;
             limited += run.timeLimited ? 1 : 0;
-            if (variant == kFile && r == repeat - 1) {
+            if (variant == kFile && r == repeat - 1 && !std::getenv("HS_PATH")) {
               file.reset();
               if (auto tf = TraceFile::open(traceFile); tf.ok()) {
                 bytes.events += tf->eventCount();

@@ -152,7 +152,7 @@ TEST(TraceCodec, EveryShortFormCombinationRoundTrips) {
   ContextId ctx = 0;
   double time = 0.0;
   NodeId node = 1;
-  const std::int32_t coords[] = {0, 1, -1, 63, -64, 100000, std::numeric_limits<std::int32_t>::min(),
+  const std::int32_t coords[] = {0, 1, -1, 63, -64, 64, 100000, std::numeric_limits<std::int32_t>::min(),
                                  std::numeric_limits<std::int32_t>::max()};
   const double costs[] = {0.5, -0.0, std::numeric_limits<double>::quiet_NaN(), 0.5,
                           std::numeric_limits<double>::infinity(), 1e-300};
@@ -170,8 +170,8 @@ TEST(TraceCodec, EveryShortFormCombinationRoundTrips) {
       EdgeGenerated p;
       p.from = rng.below(6) == 0 ? static_cast<NodeId>(rng.below(1000)) : node;
       p.to = rng.below(2) == 0 ? kNoNode : static_cast<NodeId>(rng.below(4) == 0 ? kNoNode - 1 : rng.below(5000));
-      p.toState = LatticeState{coords[rng.below(8)] + static_cast<std::int32_t>(rng.below(2)),
-                               coords[rng.below(8)], static_cast<std::uint8_t>(rng.below(rng.below(5) == 0 ? 256 : 16)),
+      p.toState = LatticeState{coords[rng.below(9)], coords[rng.below(9)],
+                               static_cast<std::uint8_t>(rng.below(rng.below(5) == 0 ? 256 : 16)),
                                static_cast<std::uint8_t>(rng.below(rng.below(5) == 0 ? 256 : 16))};
       p.primitive = static_cast<std::uint16_t>(rng.below(5) == 0 ? 0xFFFF : rng.below(100));
       p.validityMask = rng.below(4) == 0 ? static_cast<std::uint32_t>(rng.next()) : 0b101;

@@ -375,10 +375,11 @@ TEST(TraceMetadata, MapHashFollowsContentAndGeometry) {
   EXPECT_TRUE(m["build"].contains("gitRev"));
 }
 
-// The measurement behind the chunk size and the zstd choice (docs/trace_format.md). Prints bytes
-// per event for a realistic 100k-event stream; asserts only that compression pays.
+// The measurement behind the chunk size and the zstd choice (docs/trace_format.md, "Size"). Prints
+// bytes per event for a realistic 100k-event stream (timed as the planner times it: an
+// expansion's edges share its time); asserts only that compression pays.
 TEST(TraceFile, MeasureBytesPerEvent) {
-  SyntheticSearch search(2024);
+  SyntheticSearch search(2024, SyntheticOptions{3, 1500, 120, true});
   const auto events = search.run(100000);
   std::vector<std::uint8_t> raw;
   TraceRecordState state = traceChunkStart(0);
@@ -390,7 +391,7 @@ TEST(TraceFile, MeasureBytesPerEvent) {
   for (std::uint32_t chunk : {1024u, 4096u, 16384u}) {
     for (int level : {1, 3, 9}) {
       const auto t0 = std::chrono::steady_clock::now();
-      const auto path = writeTrace("measure", events, TraceWriteOptions{chunk, 64u << 20, true, level});
+      const auto path = writeTrace("measure", events, TraceWriteOptions{chunk, 0, true, level});
       const double ns = std::chrono::duration<double, std::nano>(std::chrono::steady_clock::now() - t0).count();
       const auto size = fs::file_size(path);
       if (chunk == 4096 && level == 3) size4096 = size;
@@ -399,9 +400,10 @@ TEST(TraceFile, MeasureBytesPerEvent) {
     }
   }
   const auto t0 = std::chrono::steady_clock::now();
-  sizeRaw = fs::file_size(writeTrace("measure", events, TraceWriteOptions{4096, 64u << 20, false}));
+  sizeRaw = fs::file_size(writeTrace("measure", events));
   const double ns = std::chrono::duration<double, std::nano>(std::chrono::steady_clock::now() - t0).count();
-  std::cout << "chunk  4096 raw    : " << sizeRaw / n << " B/event, " << ns / n << " ns/event written\n";
+  std::cout << "default (raw, 128 KiB aligned chunks): " << sizeRaw / n << " B/event, " << ns / n
+            << " ns/event written\n";
   EXPECT_LT(size4096, sizeRaw * 3 / 4);
 }
 

@@ -2,7 +2,9 @@
 // byte overwrites, multi-byte bursts, truncations, insertions). Each open and read must return a
 // value or a typed Error, never crash or read out of bounds (run under ASan/UBSan to check the
 // latter), and whatever it returns as a value must be true: events a prefix of the original,
-// fewer events only when the file says it was recovered.
+// fewer events only when the file says it was recovered. Two traces: one written now (the current
+// format, with padded and unpadded chunks and the short record forms of a search), and the
+// committed version 1 sample, whose decoder the reader keeps.
 #include <gtest/gtest.h>
 
 #include <chrono>
@@ -23,22 +25,35 @@ struct Sample {
   nlohmann::json metadata;
 };
 
-const Sample& sample() {
+// The current format: every kind with edge values, then a search timed as the planner times it;
+// raw chunks of at most 64 events that end on 512-byte file boundaries.
+const Sample& current() {
   static const Sample s = [] {
     Sample out;
     out.events = allKindsEvents();
-    SyntheticSearch search(99, SyntheticOptions{3, 40, 10});
-    for (Event e : search.run(250)) {
+    SyntheticSearch search(99, SyntheticOptions{3, 40, 10, true});
+    for (Event e : search.run(900)) {
       e.seq += 5000;
       out.events.push_back(std::move(e));
     }
     out.metadata = {{"problem", {{"name", "fuzz"}}}};
     const auto path = tempTracePath("fuzz_base");
-    auto sink = TraceFileSink::create(path, out.metadata, TraceWriteOptions{48});
+    auto sink = TraceFileSink::create(path, out.metadata, TraceWriteOptions{64, 512});
     for (const Event& e : out.events) (*sink)->record(e);
     EXPECT_TRUE((*sink)->close().ok());
     EXPECT_TRUE(appendTraceBookmark(path, "mark", 10).ok());
     out.bytes = readBytes(path);
+    return out;
+  }();
+  return s;
+}
+
+const Sample& versionOne() {
+  static const Sample s = [] {
+    Sample out;
+    out.events = sampleV1Events();
+    out.metadata = nlohmann::json::parse(kSampleV1Metadata);
+    out.bytes = readBytes(std::filesystem::path(HYPOSCOPE_SOURCE_DIR) / "tests/data/traces/trace_v1.hpstrace");
     return out;
   }();
   return s;
@@ -64,9 +79,8 @@ struct Outcome {
   std::size_t events = 0;
 };
 
-// Opens and reads `bytes` every way a front end would; checks the invariants.
-Outcome exercise(std::vector<std::uint8_t> bytes, const std::string& what) {
-  const Sample& s = sample();
+// Opens and reads `bytes` every way a front end would; checks the invariants against `s`.
+Outcome exercise(const Sample& s, std::vector<std::uint8_t> bytes, const std::string& what) {
   Outcome o;
   auto file = TraceFile::openBytes(std::move(bytes), what);
   if (!file) {
@@ -102,13 +116,14 @@ Outcome exercise(std::vector<std::uint8_t> bytes, const std::string& what) {
   return o;
 }
 
-TEST(TraceFuzz, EveryPrefixLengthIsAValueOrATypedError) {
-  const Sample& s = sample();
+void everyPrefix(const Sample& s) {
+  ASSERT_FALSE(s.bytes.empty());
   ASSERT_LT(s.bytes.size(), 40000u) << "keep the fuzz sample small";
   ASSERT_GT(TraceFile::openBytes(s.bytes)->chunks().size(), 4u);
   std::size_t opened = 0, lastEvents = 0;
   for (std::size_t n = 0; n <= s.bytes.size(); ++n) {
-    const Outcome o = exercise({s.bytes.begin(), s.bytes.begin() + static_cast<long>(n)}, "prefix " + std::to_string(n));
+    const Outcome o = exercise(s, {s.bytes.begin(), s.bytes.begin() + static_cast<long>(n)},
+                               "prefix " + std::to_string(n));
     if (o.opened) {
       ++opened;
       EXPECT_GE(o.events, lastEvents) << "a longer prefix recovered fewer events at " << n;
@@ -119,9 +134,12 @@ TEST(TraceFuzz, EveryPrefixLengthIsAValueOrATypedError) {
   EXPECT_EQ(lastEvents, s.events.size());
 }
 
-TEST(TraceFuzz, TenThousandRandomCorruptions) {
-  const Sample& s = sample();
-  SplitMix64 rng(0xC0FFEE);
+TEST(TraceFuzz, EveryPrefixLengthIsAValueOrATypedError) { everyPrefix(current()); }
+TEST(TraceFuzz, EveryPrefixOfTheVersionOneSampleIsAValueOrATypedError) { everyPrefix(versionOne()); }
+
+void randomCorruptions(const Sample& s, std::uint64_t seed) {
+  ASSERT_FALSE(s.bytes.empty());
+  SplitMix64 rng(seed);
   std::set<ErrorKind> kinds;
   int opened = 0, full = 0;
   const auto t0 = std::chrono::steady_clock::now();
@@ -145,8 +163,8 @@ TEST(TraceFuzz, TenThousandRandomCorruptions) {
     }
     auto probe = TraceFile::openBytes(b, "probe");
     if (!probe) kinds.insert(probe.error().kind);
-    const Outcome o = exercise(std::move(b), "corruption " + std::to_string(i) + " op " + std::to_string(op) +
-                                                 " at " + std::to_string(at));
+    const Outcome o = exercise(s, std::move(b), "corruption " + std::to_string(i) + " op " + std::to_string(op) +
+                                                    " at " + std::to_string(at));
     opened += o.opened ? 1 : 0;
     full += o.readAll && o.events == s.events.size() ? 1 : 0;
     if (::testing::Test::HasFailure()) break;  // one report is enough
@@ -158,9 +176,12 @@ TEST(TraceFuzz, TenThousandRandomCorruptions) {
   EXPECT_GT(opened, 1000);  // most damage after the metadata is recovered, not refused
 }
 
+TEST(TraceFuzz, TenThousandRandomCorruptions) { randomCorruptions(current(), 0xC0FFEE); }
+TEST(TraceFuzz, TenThousandRandomCorruptionsOfTheVersionOneSample) { randomCorruptions(versionOne(), 0xBEEF); }
+
 TEST(TraceFuzz, OnDiskReaderAgreesWithTheMemoryReader) {
   // The pread-based file source goes through the same checks; spot-check it on damaged files.
-  const Sample& s = sample();
+  const Sample& s = current();
   SplitMix64 rng(12345);
   const auto path = tempTracePath("fuzz_disk");
   for (int i = 0; i < 200; ++i) {

@@ -44,7 +44,8 @@ enum class TraceCodec : std::uint8_t { Raw = 0, Zstd = 1 };
 struct TraceWriteOptions {
   std::uint32_t chunkEvents = kTraceDefaultChunkEvents;  // a chunk closes at this many events
   // ... or before a record that would take its frame past the next multiple of chunkBytes in the
-  // file (raw chunks are then padded with zeros to end there); 0: no size limit.
+  // file (raw chunks are then padded with zeros to end there; compressed chunks close before their
+  // raw payload passes chunkBytes, unpadded); 0: no size limit.
   std::size_t chunkBytes = kTraceDefaultChunkBytes;
   // Compress chunks with zstd (each stored raw unless zstd is smaller). Off by default: zstd on the
   // planning thread costs more than everything else the writer does (~40 ns an event against ~20),

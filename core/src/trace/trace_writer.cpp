@@ -19,6 +19,7 @@
 #include "hyposcope/trace_codec.hpp"
 #include "hyposcope/trace_file.hpp"
 #include "trace/frame.hpp"
+#include "trace/record_writer.hpp"
 
 namespace hyposcope {
 
@@ -103,12 +104,17 @@ struct TraceFileSink::Impl {
   ChunkBuffer bytes;
   std::size_t used = kTraceFrameHeaderSize;
   FooterEntry entry;
-  // Raw chunks: the file offset the open chunk's frame must end at (padded up to it when the next
-  // record does not fit), a multiple of options.chunkBytes; no limit when compressing.
+  // The file offset the open chunk's frame must end at: raw chunks are padded up to it when the
+  // next record does not fit, a multiple of options.chunkBytes; compressed chunks close before
+  // their raw payload passes chunkBytes and are not padded.
   std::uint64_t limit = ~std::uint64_t{0};
+  // What `used` may grow to before the next record takes the slow path (record()): the chunk's end
+  // in the file or the buffer's capacity, whichever is nearer; 0 when no chunk is open (the next
+  // record starts one) and once finished or failed. One comparison guards all of it.
+  std::size_t room = 0;
+  std::uint64_t eventsInIndex = 0;  // events of the chunks written
   std::vector<std::uint8_t> packed;  // a compressed chunk (compress = true), header first
   TraceRecordState state;
-  std::uint64_t recorded = 0;
   bool finished = false;
   bool failed = false;
   std::optional<Error> error;
@@ -121,6 +127,7 @@ struct TraceFileSink::Impl {
   void fail(ErrorKind kind, const std::string& what) {
     if (!error) error = makeError(kind, "trace '" + path.string() + "': " + what);
     failed = true;
+    room = 0;
   }
 
   // The stream is unbuffered, so each call is one write() of whole frames.
@@ -140,10 +147,34 @@ struct TraceFileSink::Impl {
   void startChunk(std::uint64_t seq) {
     entry.firstSeq = seq;
     state = traceChunkStart(seq);
-    if (options.compress || options.chunkBytes == 0) return;
+    limit = ~std::uint64_t{0};
+    if (options.chunkBytes == 0) return;
     const std::uint64_t unit = options.chunkBytes;
+    if (options.compress) {  // a bound on the raw payload only: compressed frames are not aligned
+      limit = offset + unit;
+      return;
+    }
     limit = (offset / unit + 1) * unit;
     if (limit - offset < unit / 4) limit += unit;
+  }
+
+  void updateRoom() {
+    room = bytes.capacity();
+    if (limit - offset < room) room = static_cast<std::size_t>(limit - offset);
+  }
+
+  // record()'s slow path: no chunk open, the chunk's end near, or the buffer full. False when
+  // the event must be dropped (finished or failed).
+  bool makeRoom(const Event& event, std::size_t bound) {
+    if (finished || failed) return false;
+    if (entry.eventCount > 0 && offset + used + bound > limit) closeChunk(true);
+    if (failed) return false;
+    if (entry.eventCount == 0) startChunk(event.seq);
+    bytes.reserve(used + bound, used);
+    updateRoom();
+    // A record larger than a whole chunk goes alone into one that runs past its end.
+    if (used + bound > room) room = used + bound;
+    return true;
   }
 
   // Writes the open chunk (if it holds any event) as one frame and starts the next one. With
@@ -176,9 +207,11 @@ struct TraceFileSink::Impl {
     // starts, so a killed process leaves every chunk written so far readable.
     if (!write({frame, kTraceFrameHeaderSize + payload.stored.size()})) return;
     index.push_back(entry);
+    eventsInIndex += entry.eventCount;
     entry = FooterEntry{};
     used = kTraceFrameHeaderSize;
     limit = ~std::uint64_t{0};
+    room = 0;
   }
 };
 
@@ -222,25 +255,29 @@ Result<std::unique_ptr<TraceFileSink>> TraceFileSink::create(const std::filesyst
 
 void TraceFileSink::record(const Event& event) {
   Impl& m = *impl_;
-  if (m.finished || m.failed) return;
-  // A record that might not fit before the chunk's end closes the chunk first (every edge has
-  // the same bound, so the common case is a comparison).
-  const std::size_t bound = event.payload.index() == 3 ? kTraceEdgeRecordBound : traceRecordBound(event);
-  if (m.entry.eventCount > 0 && m.offset + m.used + bound > m.limit) m.closeChunk(true);
-  FooterEntry& entry = m.entry;
-  if (entry.eventCount == 0) m.startChunk(event.seq);
-  m.bytes.reserve(m.used + bound, m.used);
-  m.used = static_cast<std::size_t>(encodeTraceEventTo(event, m.state, m.bytes.data() + m.used) - m.bytes.data());
-  ++entry.eventCount;
-  ++entry.kindCounts[event.payload.index()];
-  ++m.recorded;
-  if (entry.eventCount >= m.options.chunkEvents) m.closeChunk(false);
+  // The two kinds that make ~97% of a search's events are encoded here without a call; every
+  // edge has the same bound.
+  const auto* edge = std::get_if<EdgeGenerated>(&event.payload);
+  const auto* cost = edge ? nullptr : std::get_if<NodeCostImproved>(&event.payload);
+  const std::size_t bound = edge   ? kTraceEdgeRecordBound
+                            : cost ? trace_detail::costImprovedBound(*cost)
+                                   : traceRecordBound(event);
+  if (m.used + bound > m.room && !m.makeRoom(event, bound)) return;
+  std::uint8_t* const out = m.bytes.data() + m.used;
+  std::uint8_t* const end = edge   ? trace_detail::putEdge(out, event, *edge, m.state)
+                            : cost ? trace_detail::putCostImproved(out, event, *cost, m.state)
+                                   : encodeTraceEventTo(event, m.state, out);
+  const std::size_t kind = event.payload.index();
+  m.used = static_cast<std::size_t>(end - m.bytes.data());
+  ++m.entry.kindCounts[kind];
+  if (++m.entry.eventCount >= m.options.chunkEvents) m.closeChunk(false);
 }
 
 void TraceFileSink::finish() {
   Impl& m = *impl_;
   if (m.finished) return;
   m.finished = true;
+  m.room = 0;
   m.closeChunk(false);  // the last, partial chunk
   const std::uint64_t footerOffset = m.offset;
   const auto footer = trace_detail::encodeFooter(m.index);
@@ -264,7 +301,7 @@ Result<void> TraceFileSink::status() const {
   return {};
 }
 
-std::uint64_t TraceFileSink::eventsRecorded() const { return impl_->recorded; }
+std::uint64_t TraceFileSink::eventsRecorded() const { return impl_->eventsInIndex + impl_->entry.eventCount; }
 std::size_t TraceFileSink::chunksWritten() const { return impl_->index.size(); }
 
 }  // namespace hyposcope
