@@ -7,10 +7,10 @@
 // same problem and repeat; the ratio printed is the MEDIAN of those paired ratios, with the
 // interquartile range beside it, and (as a second, independent estimate) the ratio of the sums of
 // each problem's fastest run. Times are wall clock around the whole traced run: creating the sink,
-// solve(), and the sink's finish() (for the file writer: the last chunk, the footer, the join of
-// its worker thread). "cpu" is the process CPU time over the same span (the planning thread plus the
-// writer's worker), which shows what recording costs the machine; "thread" the planning thread's
-// alone. Expansions must match across variants (the planner is deterministic); a run cut by the
+// solve(), and the sink's finish() (for the file writer: the last chunk, the footer and closing
+// the file). "cpu" is the process CPU time over the same span, which shows what recording costs
+// the machine; "thread" the planning thread's alone (the two are equal unless the planner or a sink
+// runs threads). Expansions must match across variants (the planner is deterministic); a run cut by the
 // time limit is reported.
 //
 // Memory starts cold for every run (malloc_trim), as in a process that plans once: on this
@@ -25,7 +25,6 @@
 #include <chrono>
 #include <cstdio>
 #include <cstring>
-#include <cstdlib>
 #include <ctime>
 #include <iostream>
 #include <map>
@@ -236,7 +235,7 @@ int main(int argc, char** argv) {
   std::printf("method: variants interleaved per problem in rotating order; ratios are medians of paired runs\n");
 
   // One file per process: other sessions on the machine may run this benchmark at the same time.
-  const std::string traceFile = std::getenv("HS_PATH") ? std::string(std::getenv("HS_PATH")) : "/tmp/hyposcope_bench_planner_" + std::to_string(::getpid()) + ".hpstrace";
+  const std::string traceFile = "/tmp/hyposcope_bench_planner_" + std::to_string(::getpid()) + ".hpstrace";
   for (std::size_t hyps : hypsList) {
     // Untraced planning time and path duration per mode, for the mode-against-mode ratios.
     std::map<Mode, std::pair<double, double>> modeMeans;
@@ -307,7 +306,7 @@ int main(int argc, char** argv) {
             run.timeLimited = res.status == SolveStatus::TimeLimitWithSolution ||
                               res.status == SolveStatus::TimeLimitNoSolution;
             limited += run.timeLimited ? 1 : 0;
-            if (variant == kFile && r == repeat - 1 && !std::getenv("HS_PATH")) {
+            if (variant == kFile && r == repeat - 1) {
               file.reset();
               if (auto tf = TraceFile::open(traceFile); tf.ok()) {
                 bytes.events += tf->eventCount();
@@ -403,7 +402,7 @@ int main(int argc, char** argv) {
   std::printf("\ncolumns: wall(ms) median run; events per solve; exp/s over wall time; wall/off median of paired\n"
               "ratios [quartiles]; min = ratio of the sums of each problem's fastest run; plan = median paired\n"
               "ratio of the planner's planning time (excludes the sink's finish); cpu = of process CPU time\n"
-              "(planning thread + the writer's worker); thread = of the planning thread's own CPU time\n");
+              "(every thread); thread = of the planning thread's own CPU time\n");
   std::remove(traceFile.c_str());
   return 0;
 }

@@ -75,7 +75,8 @@ inline constexpr std::size_t kTraceEdgeRecordBound = 1 + 10 + 5 + 10 + 1 + 5 + 5
                                                            std::uint32_t version = kTraceFormatVersion);
 
 // CRC-32 (IEEE 802.3, reflected polynomial 0xEDB88320, init and final xor 0xFFFFFFFF), our own
-// table-driven implementation; crc32("123456789") == 0xCBF43926.
+// implementation (carry-less multiplication where the CPU has it, else tables);
+// crc32("123456789") == 0xCBF43926.
 [[nodiscard]] std::uint32_t traceCrc32(std::span<const std::uint8_t> bytes);
 [[nodiscard]] std::uint32_t traceCrc32Update(std::uint32_t crc, std::span<const std::uint8_t> bytes);
 

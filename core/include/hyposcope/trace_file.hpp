@@ -3,9 +3,9 @@
 //
 //   header | metadata frame | event chunk frame ... | footer frame | [bookmarks frame] | trailer
 //
-// Every frame has a CRC-checked header and a CRC-checked payload (zstd-compressed when that makes
-// it smaller). The trailer at the end points at the footer index; a file without a valid trailer
-// (the writer was killed) is recovered by scanning frames from the start.
+// Every frame has a CRC-checked header and a CRC-checked payload (zstd-compressed on request, when
+// that makes it smaller). The trailer at the end points at the footer index; a file without a
+// valid trailer (the writer was killed) is recovered by scanning frames from the start.
 #pragma once
 
 #include <array>

@@ -1,11 +1,10 @@
 // TraceFileSink: header and metadata at creation, one frame per complete chunk, then the footer
 // index and the trailer at finish(). Everything runs on the calling (planning) thread: each event
-// is encoded straight into the open chunk's bytes (about 23 bytes an event, no copy of the Event),
+// is encoded straight into the open chunk's bytes (about 13 bytes an event, no copy of the Event),
 // and a full chunk is checksummed and written with one write() behind its frame header, so it is
 // in the OS page cache before record() returns. No worker thread: on a machine with no idle CPU a
-// worker's time is taken from the planner all the same, and starting, waking and joining it cost
-// more than the writing (docs/trace_format.md, "What writing costs"). bench/bench_planner measures
-// the cost against no sink.
+// worker's time is taken from the planner all the same (docs/trace_format.md, "What writing
+// costs"). bench/bench_planner measures the cost against no sink.
 #include <algorithm>
 #include <cstdio>
 #include <cstring>
