@@ -1,7 +1,7 @@
 // The version 2 record encoder's shared parts (docs/trace_format.md, "Event record, version 2"):
 // the tag flags, the raw-pointer byte writer, the record header, and the edge_generated and
 // node_cost_improved records, inline so that the trace writer's record() encodes the kinds that
-// make ~97% of a search's events without a call. Used by event_codec.cpp (every kind) and
+// make ~97% of a search's events without a call. Used by event_codec_v2.cpp (every kind) and
 // trace_writer.cpp (those two); one implementation.
 #pragma once
 
