@@ -74,7 +74,14 @@ std::vector<std::uint8_t> encodeFrame(TraceFrameType type, std::span<const std::
   std::vector<std::uint8_t> scratch;
   const PackedPayload packed = packPayload(raw, compress, level, zstdContext, scratch);
   const auto header = encodeFrameHeader(type, packed, raw.size(), firstSeq, eventCount);
-  // resize + memcpy: vector::insert trips a GCC 12 -Warray-bounds false positive here
+  // One allocation of the frame's size, header and payload copied in. The earlier form, a vector
+  // made from the header and then insert() of the payload at end(), allocated twice and made GCC 12
+  // (-O1 and up) warn "__builtin_memcpy offset 36 is out of the bounds [0, 36]" [-Warray-bounds].
+  // That was a false positive: the warned copy is insert()'s move of the elements after the
+  // insertion point, of which there are none at end(); GCC reloads the vector's end pointer after
+  // operator new (the returned vector's address has escaped, so the allocation might have changed
+  // it) and warns on the branch where that count is not zero, which cannot run. The old form under
+  // ASan + UBSan made no bad access, and on a vector that does not escape GCC 12 does not warn.
   std::vector<std::uint8_t> out(header.size() + packed.stored.size());
   std::memcpy(out.data(), header.data(), header.size());
   if (!packed.stored.empty()) std::memcpy(out.data() + header.size(), packed.stored.data(), packed.stored.size());
