@@ -61,6 +61,24 @@ class Emitter {
     sink_->record(event);
   }
 
+  // Like emit, but `fill(T&)` sets the fields of the reused payload itself, so a payload that
+  // holds a vector (NodeCostImproved's per-hypothesis costs) refills that vector's storage
+  // instead of handing over a new one: no allocation per event once the capacity is there.
+  template <class T, class Fill>
+  void emitInPlace(ContextId context, Fill&& fill) {
+    constexpr std::size_t kIndex = detail::payloadIndex<T>();
+    if (!sink_) return;
+    if constexpr (!std::is_same_v<T, EdgeGenerated> && !std::is_same_v<T, NodeCostImproved>) {
+      now_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0_).count();
+    }
+    Event& event = events_[kIndex];
+    std::forward<Fill>(fill)(*std::get_if<kIndex>(&event.payload));
+    event.seq = seq_++;
+    event.context = context;
+    event.time = now_;
+    sink_->record(event);
+  }
+
   ContextId newContext() { return ++lastContext_; }
 
  private:

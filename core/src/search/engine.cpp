@@ -128,9 +128,18 @@ void Engine::updateCost(NodeId from, const EdgeEval& e, NodeId to, const std::ar
     insertOpen(to);
   }
   if (emitter_.on()) {
-    NodeCostImproved ev{to, from, m.g, m.h, m.status == NodeStatus::Open, {}};
-    if (multiHypothesis()) ev.perHypothesis.assign(m.gh.begin(), m.gh.begin() + static_cast<std::ptrdiff_t>(hyps_));
-    emitter_.emit(0, std::move(ev));
+    emitter_.emitInPlace<NodeCostImproved>(0, [&](NodeCostImproved& ev) {
+      ev.node = to;
+      ev.parent = from;
+      ev.g = m.g;
+      ev.h = m.h;
+      ev.inOpen = m.status == NodeStatus::Open;
+      if (multiHypothesis()) {
+        ev.perHypothesis.assign(m.gh.begin(), m.gh.begin() + static_cast<std::ptrdiff_t>(hyps_));
+      } else {
+        ev.perHypothesis.clear();
+      }
+    });
   }
 }
 

@@ -110,7 +110,16 @@ RerouteResult Rerouter::run(const RerouteRequest& req) {
       sm.parent = n;
       sm.primitive = e.primitive;
       open.push(m, {sm.g + req.epsilon * sm.h, sm.h});
-      if (emitter_.on()) emitter_.emit(ctx, NodeCostImproved{m, n, sm.g, sm.h, true, {}});
+      if (emitter_.on()) {
+        emitter_.emitInPlace<NodeCostImproved>(ctx, [&](NodeCostImproved& ev) {
+          ev.node = m;
+          ev.parent = n;
+          ev.g = sm.g;
+          ev.h = sm.h;
+          ev.inOpen = true;
+          ev.perHypothesis.clear();  // keeps the storage the main search's events refill
+        });
+      }
     }
   }
 
