@@ -188,8 +188,8 @@ TEST(MultiHypothesis, GoalEdgeCostSitsBetweenShAndVeh) {
 // the routes differ (GoalEdgeFigureGehCutsTheEdgeWhenRoutesDiffer below).
 constexpr double kWallX0 = 22.0, kWallX1 = 30.0, kWallY0 = 6.0, kWallY1 = 24.0;  // open below y = 6
 
-Problem goalEdgeWall() {
-  CostMap primary = blankMap(48.0, 24.0);
+// The primary map given, the secondary is the same plus the wall.
+Problem goalEdgeWorld(const CostMap& primary) {
   CostMap secondary = primary;
   fillBox(secondary, kWallX0, kWallY0, kWallX1, kWallY1);
   Problem p = makeProblem({primary, secondary}, {3.0, 12.0, 0.0, 1.0}, 44.0, 12.0, 1.5);
@@ -200,19 +200,23 @@ Problem goalEdgeWall() {
   return p;
 }
 
+Problem goalEdgeWall() { return goalEdgeWorld(blankMap(48.0, 24.0)); }
+
+// How far above the wall's open lower edge a trajectory goes while inside the wall's x range
+// (negative: it stays below the edge).
+double heightAboveWallEdge(const SolveResult& r) {
+  double most = -kInfiniteCost;
+  for (const auto& q : r.trajectory) {
+    if (q.x >= kWallX0 && q.x <= kWallX1) most = std::max(most, q.y - kWallY0);
+  }
+  return most;
+}
+
 TEST(MultiHypothesis, GoalEdgeFigureCrossesTheObstacleEdgeNotItsMiddle) {
   const double wx0 = kWallX0, wx1 = kWallX1, wy0 = kWallY0, wy1 = kWallY1;
   const Problem p = goalEdgeWall();
   auto space = SearchSpace::build(p).value();
-  // How far above the wall's open lower edge a trajectory goes while inside the wall's x range
-  // (negative: it stays below the edge).
-  auto heightAboveEdge = [&](const SolveResult& r) {
-    double most = -kInfiniteCost;
-    for (const auto& q : r.trajectory) {
-      if (q.x >= wx0 && q.x <= wx1) most = std::max(most, q.y - wy0);
-    }
-    return most;
-  };
+  const auto heightAboveEdge = heightAboveWallEdge;
   const SolveResult sh = solve(Mode::SH, p);
   const SolveResult veh = solve(Mode::VEH, p);
   const SolveResult geh = solve(Mode::GEH, p);
@@ -251,25 +255,14 @@ constexpr double kBlockX0 = 10.0, kBlockX1 = 16.0, kBlockY0 = 7.5, kBlockY1 = 16
 Problem goalEdgeRoutes() {
   CostMap primary = blankMap(48.0, 24.0);
   fillBox(primary, kBlockX0, kBlockY0, kBlockX1, kBlockY1);
-  CostMap secondary = primary;
-  fillBox(secondary, kWallX0, kWallY0, kWallX1, kWallY1);
-  Problem p = makeProblem({primary, secondary}, {3.0, 12.0, 0.0, 1.0}, 44.0, 12.0, 1.5);
-  p.vehicle.maxSpeed = 2.0;
-  p.lattice.speedLevels = {0.5, 1.0, 2.0};
-  return p;
+  return goalEdgeWorld(primary);
 }
 
 TEST(MultiHypothesis, GoalEdgeFigureGehCutsTheEdgeWhenRoutesDiffer) {
   const double wx0 = kWallX0, wx1 = kWallX1, wy0 = kWallY0, wy1 = kWallY1;
   const Problem p = goalEdgeRoutes();
   auto space = SearchSpace::build(p).value();
-  auto heightAboveEdge = [&](const SolveResult& r) {
-    double most = -kInfiniteCost;
-    for (const auto& q : r.trajectory) {
-      if (q.x >= wx0 && q.x <= wx1) most = std::max(most, q.y - wy0);
-    }
-    return most;
-  };
+  const auto heightAboveEdge = heightAboveWallEdge;
   RecordingSink gehSink;
   const SolveResult sh = solve(Mode::SH, p);
   const SolveResult veh = solve(Mode::VEH, p);
