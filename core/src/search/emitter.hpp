@@ -41,24 +41,12 @@ class Emitter {
   [[nodiscard]] bool on() const { return sink_ != nullptr; }
 
   // One reused Event per kind, already holding that kind: emitting assigns the payload's fields
-  // in place (no variant construction, no dispatch on the alternative, and vectors keep their
-  // capacity), stamps seq, context and time, and hands the Event to the sink.
+  // in place (no variant construction, no dispatch on the alternative), stamps seq, context and
+  // time, and hands the Event to the sink.
   template <class P>
   void emit(ContextId context, P&& payload) {
     using T = std::remove_cvref_t<P>;
-    constexpr std::size_t kIndex = detail::payloadIndex<T>();
-    if (!sink_) return;
-    // The clock is read for every event except the per-edge ones, which take the time of the
-    // expansion that generated them: reading it ~30 times per expansion was a measurable cost.
-    if constexpr (!std::is_same_v<T, EdgeGenerated> && !std::is_same_v<T, NodeCostImproved>) {
-      now_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0_).count();
-    }
-    Event& event = events_[kIndex];
-    *std::get_if<kIndex>(&event.payload) = std::forward<P>(payload);
-    event.seq = seq_++;
-    event.context = context;
-    event.time = now_;
-    sink_->record(event);
+    emitInPlace<T>(context, [&](T& slot) { slot = std::forward<P>(payload); });
   }
 
   // Like emit, but `fill(T&)` sets the fields of the reused payload itself, so a payload that
@@ -68,6 +56,8 @@ class Emitter {
   void emitInPlace(ContextId context, Fill&& fill) {
     constexpr std::size_t kIndex = detail::payloadIndex<T>();
     if (!sink_) return;
+    // The clock is read for every event except the per-edge ones, which take the time of the
+    // expansion that generated them: reading it ~30 times per expansion was a measurable cost.
     if constexpr (!std::is_same_v<T, EdgeGenerated> && !std::is_same_v<T, NodeCostImproved>) {
       now_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0_).count();
     }
