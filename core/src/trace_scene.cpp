@@ -516,6 +516,7 @@ Result<Scene> buildScene(const TraceState& s, const SceneSource& source, const T
     add(want("solution") && solution.size() >= 2, pal.solution, "solution", LegendKind::Line);
     add(want("start_goal"), pal.start, "start", LegendKind::Patch);
     add(want("start_goal"), pal.goal, "goal", LegendKind::Patch);
+    scene.legend.corner = LegendCorner::Auto;  // off the goal and the solution's end
   } else {
     scene.legend.visible = false;
   }
