@@ -329,12 +329,21 @@ TEST(MultiHypothesis, GoalEdgeExampleFilesAreTheTestedWorlds) {
 // secondary map leaves that hypothesis no way to the goal: every reroute fails, the hypothesis is
 // charged the path's own (colliding) cost plus failed_reroute_penalty, and the mean is taken as
 // usual, so the solution's averaged cost is SH's plus half the penalty.
-TEST(MultiHypothesis, FailedRerouteChargesThePenalty) {
+// Two maps, 40 m x 16 m; map `walled` (0 = primary, 1 = secondary) has a wall across its whole
+// height between start and goal, the other is open.
+Problem fullWallProblem(std::size_t walled, std::int64_t rerouteExpansions) {
   CostMap open = blankMap(40.0, 16.0);
-  CostMap walled = open;
-  fillBox(walled, 18.0, 0.0, 22.0, 16.0);
-  Problem secondaryWalled = makeProblem({open, walled}, {3.0, 8.0, 0.0, 1.0}, 36.0, 8.0, 1.5);
-  secondaryWalled.planner.rerouteMaxExpansions = 1000;
+  CostMap wall = open;
+  fillBox(wall, 18.0, 0.0, 22.0, 16.0);
+  std::vector<CostMap> maps{open, open};
+  maps[walled] = wall;
+  Problem p = makeProblem(std::move(maps), {3.0, 8.0, 0.0, 1.0}, 36.0, 8.0, 1.5);
+  p.planner.rerouteMaxExpansions = rerouteExpansions;
+  return p;
+}
+
+TEST(MultiHypothesis, FailedRerouteChargesThePenalty) {
+  const Problem secondaryWalled = fullWallProblem(1, 1000);
   const SolveResult sh = solve(Mode::SH, secondaryWalled);
   ASSERT_EQ(sh.status, SolveStatus::Optimal);
   for (Mode m : {Mode::GEH, Mode::GEGRH}) {
@@ -373,11 +382,7 @@ TEST(MultiHypothesis, FailedRerouteChargesThePenalty) {
 // reach the goal through the secondary, but no primary reroute gets past the wall, so every
 // candidate is dropped and there is no solution either.
 TEST(MultiHypothesis, FailedPrimaryRerouteDropsTheCandidate) {
-  CostMap open = blankMap(40.0, 16.0);
-  CostMap walled = open;
-  fillBox(walled, 18.0, 0.0, 22.0, 16.0);
-  Problem primaryWalled = makeProblem({walled, open}, {3.0, 8.0, 0.0, 1.0}, 36.0, 8.0, 1.5);
-  primaryWalled.planner.rerouteMaxExpansions = 3000;
+  const Problem primaryWalled = fullWallProblem(0, 3000);
   EXPECT_EQ(solve(Mode::SH, primaryWalled).status, SolveStatus::NoPath);
   for (Mode m : {Mode::GEH, Mode::GEGRH}) {
     RecordingSink sink;
