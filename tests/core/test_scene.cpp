@@ -310,6 +310,14 @@ TEST(Scene, AutoLegendAvoidsTheLinesAndMarkers) {
     const bool bottom = l.box.y - vp.y > vp.y + vp.height - (l.box.y + l.box.height);
     return std::string(bottom ? "bottom" : "top") + (right ? "-right" : "-left");
   };
+  // A straight line of n + 1 evenly spaced points from a to b, as a layer.
+  auto line = [](Point2 a, Point2 b, int n) {
+    PolylineLayer layer;
+    std::vector<Point2> pts;
+    for (int i = 0; i <= n; ++i) pts.push_back({a.x + (b.x - a.x) * i / n, a.y + (b.y - a.y) * i / n});
+    layer.addPolyline(pts);
+    return layer;
+  };
   EXPECT_EQ(corner(s), "top-right") << "an empty panel keeps the first corner";
   // A marker (the goal) in the top right corner moves the legend to the top left.
   PointLayer goal;
@@ -317,27 +325,15 @@ TEST(Scene, AutoLegendAvoidsTheLinesAndMarkers) {
   s.panels[0].layers.push_back({"start_goal", true, goal});
   EXPECT_EQ(corner(s), "top-left");
   // A path along the top edge moves it to the bottom right (bottom left holds the scale bar).
-  PolylineLayer path;
-  std::vector<Point2> pts;
-  for (int i = 0; i <= 100; ++i) pts.push_back({i * 0.1, 9.5});
-  path.addPolyline(pts);
-  s.panels[0].layers.push_back({"solution", true, path});
+  s.panels[0].layers.push_back({"solution", true, line({0.0, 9.5}, {10.0, 9.5}, 100)});
   EXPECT_EQ(corner(s), "bottom-right");
   // The search tree does not count: it fills the map wherever the legend goes.
   Scene tree = s;
-  PolylineLayer expansions;
-  std::vector<Point2> low;
-  for (int i = 0; i <= 100; ++i) low.push_back({i * 0.1, 0.5});
-  expansions.addPolyline(low);
-  tree.panels[0].layers.push_back({"expansions", true, expansions});
+  tree.panels[0].layers.push_back({"expansions", true, line({0.0, 0.5}, {10.0, 0.5}, 100)});
   EXPECT_EQ(corner(tree), "bottom-right");
   // A dense path in the bottom right leaves the top left, which covers less of the top path;
   // without a scale bar the empty bottom left wins.
-  PolylineLayer corner2;
-  std::vector<Point2> dense;
-  for (int i = 0; i <= 200; ++i) dense.push_back({8.0 + i * 0.01, 0.5});
-  corner2.addPolyline(dense);
-  s.panels[0].layers.push_back({"solution", true, corner2});
+  s.panels[0].layers.push_back({"solution", true, line({8.0, 0.5}, {10.0, 0.5}, 200)});
   EXPECT_EQ(corner(s), "top-left");
   s.panels[0].scaleBar = false;
   EXPECT_EQ(corner(s), "bottom-left");

@@ -287,20 +287,24 @@ TEST(TraceFile, EveryCommittedFormatVersionStillLoads) {
     EXPECT_TRUE(versions.count(v)) << "no sample for format version " << v;
   }
   // Each sample holds exactly its frozen fixture.
-  auto v1 = TraceFile::open(dir / "trace_v1.hpstrace");
-  ASSERT_TRUE(v1.ok());
-  EXPECT_EQ(v1->formatVersion(), 1u);
-  EXPECT_EQ(v1->metadata(), nlohmann::json::parse(kSampleV1Metadata));
-  EXPECT_EQ(v1->bookmarks(), (std::vector<TraceBookmark>{{"first solution", 20}}));
-  EXPECT_GT(v1->chunks().size(), 3u);
-  EXPECT_EQ(firstDifference(sampleV1Events(), *v1->readAll()), -1);
+  struct Sample {
+    std::uint32_t version;
+    const char* metadata;
+    std::vector<Event> events;
+  };
+  const Sample samples[] = {{1, kSampleV1Metadata, sampleV1Events()},
+                            {2, kSampleV2Metadata, sampleV2Events()}};
+  for (const Sample& sample : samples) {
+    auto file = TraceFile::open(dir / ("trace_v" + std::to_string(sample.version) + ".hpstrace"));
+    ASSERT_TRUE(file.ok()) << "version " << sample.version;
+    EXPECT_EQ(file->formatVersion(), sample.version);
+    EXPECT_EQ(file->metadata(), nlohmann::json::parse(sample.metadata));
+    EXPECT_EQ(file->bookmarks(), (std::vector<TraceBookmark>{{"first solution", 20}}));
+    EXPECT_GT(file->chunks().size(), 3u);
+    EXPECT_EQ(firstDifference(sample.events, *file->readAll()), -1) << "version " << sample.version;
+  }
   auto v2 = TraceFile::open(dir / "trace_v2.hpstrace");
   ASSERT_TRUE(v2.ok());
-  EXPECT_EQ(v2->formatVersion(), 2u);
-  EXPECT_EQ(v2->metadata(), nlohmann::json::parse(kSampleV2Metadata));
-  EXPECT_EQ(v2->bookmarks(), (std::vector<TraceBookmark>{{"first solution", 20}}));
-  EXPECT_GT(v2->chunks().size(), 3u);
-  EXPECT_EQ(firstDifference(sampleV2Events(), *v2->readAll()), -1);
   int padded = 0, counted = 0;
   for (const auto& c : v2->chunks()) {
     padded += (c.offset + kTraceFrameHeaderSize + c.storedSize) % kSampleV2ChunkBytes == 0 ? 1 : 0;

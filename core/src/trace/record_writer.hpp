@@ -54,7 +54,7 @@ class RecordWriter {
     }
     *p_++ = static_cast<std::uint8_t>(v);
   }
-  void zigzag(std::int64_t v) { varint((static_cast<std::uint64_t>(v) << 1) ^ static_cast<std::uint64_t>(v >> 63)); }
+  void zigzag(std::int64_t v) { varint(zigzag64(v)); }
   void zigzag32(std::int32_t v) {
     varint32((static_cast<std::uint32_t>(v) << 1) ^ static_cast<std::uint32_t>(v >> 31));
   }
