@@ -26,7 +26,7 @@ find_package(Threads REQUIRED)
 # a build after a new commit must not report the old one.
 
 add_subdirectory(core)
-add_subdirectory(viewer)
+add_subdirectory(render)
 add_subdirectory(cli)
 
 if(HYPOSCOPE_BUILD_TESTS)

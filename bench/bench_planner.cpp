@@ -37,11 +37,11 @@
 #include <malloc.h>
 #endif
 
-#include "hyposcope/build_info.hpp"
-#include "hyposcope/planner.hpp"
-#include "hyposcope/problem.hpp"
-#include "hyposcope/trace_file.hpp"
-#include "hyposcope/trace_metadata.hpp"
+#include "hyposcope/base/build_info.hpp"
+#include "hyposcope/search/planner.hpp"
+#include "hyposcope/problem/problem.hpp"
+#include "hyposcope/trace/trace_file.hpp"
+#include "hyposcope/trace/trace_metadata.hpp"
 
 using namespace hyposcope;
 

@@ -24,15 +24,15 @@
 #include <string>
 #include <vector>
 
-#include "hyposcope/build_info.hpp"
-#include "hyposcope/planner.hpp"
-#include "hyposcope/replay.hpp"
-#include "hyposcope/trace_metadata.hpp"
-#include "hyposcope/trace_scene.hpp"
-#include "hyposcope/png_codec.hpp"
+#include "hyposcope/base/build_info.hpp"
+#include "hyposcope/search/planner.hpp"
+#include "hyposcope/trace/replay.hpp"
+#include "hyposcope/trace/trace_metadata.hpp"
+#include "hyposcope/scene/trace_scene.hpp"
+#include "hyposcope/world/png_codec.hpp"
 #include "hyposcope/render/offscreen.hpp"
-#include "hyposcope/scene.hpp"
-#include "hyposcope/svg_writer.hpp"
+#include "hyposcope/scene/scene.hpp"
+#include "hyposcope/scene/svg_writer.hpp"
 
 using namespace hyposcope;
 

@@ -13,14 +13,14 @@
 #include <string>
 #include <vector>
 
-#include "hyposcope/build_info.hpp"
-#include "hyposcope/generator.hpp"
-#include "hyposcope/planner.hpp"
-#include "hyposcope/replay.hpp"
-#include "hyposcope/rng.hpp"
-#include "hyposcope/trace.hpp"
-#include "hyposcope/trace_file.hpp"
-#include "hyposcope/trace_metadata.hpp"
+#include "hyposcope/base/build_info.hpp"
+#include "hyposcope/gen/generator.hpp"
+#include "hyposcope/search/planner.hpp"
+#include "hyposcope/trace/replay.hpp"
+#include "hyposcope/base/rng.hpp"
+#include "hyposcope/trace/trace.hpp"
+#include "hyposcope/trace/trace_file.hpp"
+#include "hyposcope/trace/trace_metadata.hpp"
 
 using namespace hyposcope;
 using Clock = std::chrono::steady_clock;

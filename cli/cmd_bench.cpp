@@ -11,7 +11,7 @@
 
 #include "args.hpp"
 #include "commands.hpp"
-#include "hyposcope/benchmark.hpp"
+#include "hyposcope/bench/benchmark.hpp"
 
 namespace hyposcope::cli {
 

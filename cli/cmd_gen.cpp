@@ -10,7 +10,7 @@
 
 #include "args.hpp"
 #include "commands.hpp"
-#include "hyposcope/generator.hpp"
+#include "hyposcope/gen/generator.hpp"
 
 namespace hyposcope::cli {
 

@@ -10,7 +10,7 @@
 
 #include "args.hpp"
 #include "commands.hpp"
-#include "hyposcope/map_io.hpp"
+#include "hyposcope/world/map_io.hpp"
 
 namespace hyposcope::cli {
 namespace {

@@ -7,8 +7,8 @@
 
 #include "args.hpp"
 #include "commands.hpp"
-#include "hyposcope/planner.hpp"
-#include "hyposcope/problem.hpp"
+#include "hyposcope/search/planner.hpp"
+#include "hyposcope/problem/problem.hpp"
 #include "trace_output.hpp"
 
 namespace hyposcope::cli {

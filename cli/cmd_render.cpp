@@ -7,14 +7,14 @@
 
 #include "args.hpp"
 #include "commands.hpp"
-#include "hyposcope/planner.hpp"
-#include "hyposcope/png_codec.hpp"
+#include "hyposcope/search/planner.hpp"
+#include "hyposcope/world/png_codec.hpp"
 #include "hyposcope/render/offscreen.hpp"
-#include "hyposcope/replay.hpp"
-#include "hyposcope/svg_writer.hpp"
-#include "hyposcope/trace.hpp"
-#include "hyposcope/trace_metadata.hpp"
-#include "hyposcope/trace_scene.hpp"
+#include "hyposcope/trace/replay.hpp"
+#include "hyposcope/scene/svg_writer.hpp"
+#include "hyposcope/trace/trace.hpp"
+#include "hyposcope/trace/trace_metadata.hpp"
+#include "hyposcope/scene/trace_scene.hpp"
 
 namespace hyposcope::cli {
 namespace {

@@ -13,10 +13,10 @@
 
 #include "args.hpp"
 #include "commands.hpp"
-#include "hyposcope/replay.hpp"
-#include "hyposcope/trace.hpp"
-#include "hyposcope/trace_file.hpp"
-#include "hyposcope/trace_json.hpp"
+#include "hyposcope/trace/replay.hpp"
+#include "hyposcope/trace/trace.hpp"
+#include "hyposcope/trace/trace_file.hpp"
+#include "hyposcope/trace/trace_json.hpp"
 
 namespace hyposcope::cli {
 namespace {

@@ -4,7 +4,7 @@
 #include <string_view>
 
 #include "commands.hpp"
-#include "hyposcope/build_info.hpp"
+#include "hyposcope/base/build_info.hpp"
 
 namespace {
 

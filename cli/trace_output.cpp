@@ -3,9 +3,9 @@
 #include <filesystem>
 #include <fstream>
 
-#include "hyposcope/trace_file.hpp"
-#include "hyposcope/trace_json.hpp"
-#include "hyposcope/trace_metadata.hpp"
+#include "hyposcope/trace/trace_file.hpp"
+#include "hyposcope/trace/trace_json.hpp"
+#include "hyposcope/trace/trace_metadata.hpp"
 
 namespace hyposcope::cli {
 

@@ -4,8 +4,8 @@
 #include <memory>
 #include <string>
 
-#include "hyposcope/problem.hpp"
-#include "hyposcope/trace_sink.hpp"
+#include "hyposcope/problem/problem.hpp"
+#include "hyposcope/trace/trace_sink.hpp"
 
 namespace hyposcope::cli {
 

@@ -9,8 +9,8 @@
 #include <fstream>
 #include <string>
 
-#include "hyposcope/map_io.hpp"
-#include "hyposcope/problem.hpp"
+#include "hyposcope/world/map_io.hpp"
+#include "hyposcope/problem/problem.hpp"
 #include "planner_fixtures.hpp"
 
 namespace hyposcope::testing {

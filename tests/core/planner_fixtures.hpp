@@ -5,10 +5,10 @@
 #include <optional>
 #include <vector>
 
-#include "hyposcope/planner.hpp"
-#include "hyposcope/problem.hpp"
-#include "hyposcope/rng.hpp"
-#include "hyposcope/search_space.hpp"
+#include "hyposcope/search/planner.hpp"
+#include "hyposcope/problem/problem.hpp"
+#include "hyposcope/base/rng.hpp"
+#include "hyposcope/lattice/search_space.hpp"
 
 namespace hyposcope::testing {
 

@@ -4,8 +4,8 @@
 #include <cmath>
 #include <vector>
 
-#include "hyposcope/cost_map.hpp"
-#include "hyposcope/problem.hpp"
+#include "hyposcope/world/cost_map.hpp"
+#include "hyposcope/problem/problem.hpp"
 
 namespace hyposcope::testing_fixtures {
 

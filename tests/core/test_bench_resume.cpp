@@ -10,7 +10,7 @@
 
 #include "bench/journal.hpp"
 #include "bench_fixtures.hpp"
-#include "hyposcope/benchmark.hpp"
+#include "hyposcope/bench/benchmark.hpp"
 
 namespace hyposcope {
 namespace {

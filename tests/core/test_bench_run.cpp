@@ -7,7 +7,7 @@
 #include <set>
 
 #include "bench_fixtures.hpp"
-#include "hyposcope/benchmark.hpp"
+#include "hyposcope/bench/benchmark.hpp"
 
 namespace hyposcope {
 namespace {

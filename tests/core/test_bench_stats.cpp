@@ -6,7 +6,7 @@
 #include <numbers>
 #include <vector>
 
-#include "hyposcope/bench_stats.hpp"
+#include "hyposcope/bench/bench_stats.hpp"
 
 namespace hyposcope {
 namespace {

@@ -9,7 +9,7 @@
 #include <sstream>
 
 #include "bench_fixtures.hpp"
-#include "hyposcope/benchmark.hpp"
+#include "hyposcope/bench/benchmark.hpp"
 
 namespace hyposcope {
 namespace {

@@ -14,8 +14,8 @@
 
 #include "temp_dir_test.hpp"
 #include "cli_runner.hpp"
-#include "hyposcope/generator.hpp"
-#include "hyposcope/problem.hpp"
+#include "hyposcope/gen/generator.hpp"
+#include "hyposcope/problem/problem.hpp"
 
 namespace {
 

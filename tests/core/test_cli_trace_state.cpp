@@ -10,8 +10,8 @@
 #include <nlohmann/json.hpp>
 
 #include "cli_runner.hpp"
-#include "hyposcope/replay.hpp"
-#include "hyposcope/trace.hpp"
+#include "hyposcope/trace/replay.hpp"
+#include "hyposcope/trace/trace.hpp"
 
 namespace hyposcope {
 namespace {

@@ -5,7 +5,7 @@
 #include <set>
 #include <tuple>
 
-#include "hyposcope/control_set.hpp"
+#include "hyposcope/lattice/control_set.hpp"
 
 namespace hyposcope {
 namespace {

@@ -3,8 +3,8 @@
 #include <cmath>
 #include <numbers>
 
-#include "hyposcope/cost_map.hpp"
-#include "hyposcope/world_stack.hpp"
+#include "hyposcope/world/cost_map.hpp"
+#include "hyposcope/world/world_stack.hpp"
 
 namespace hyposcope {
 namespace {

@@ -15,10 +15,10 @@
 
 #include "temp_dir_test.hpp"
 #include "gen/route.hpp"
-#include "hyposcope/generator.hpp"
-#include "hyposcope/map_io.hpp"
-#include "hyposcope/rng.hpp"
-#include "hyposcope/search_space.hpp"
+#include "hyposcope/gen/generator.hpp"
+#include "hyposcope/world/map_io.hpp"
+#include "hyposcope/base/rng.hpp"
+#include "hyposcope/lattice/search_space.hpp"
 
 namespace hyposcope {
 namespace {

@@ -15,7 +15,7 @@
 
 #include "temp_dir_test.hpp"
 #include "gen/drive.hpp"
-#include "hyposcope/generator.hpp"
+#include "hyposcope/gen/generator.hpp"
 
 namespace hyposcope {
 namespace {

@@ -3,9 +3,9 @@
 #include <algorithm>
 #include <cmath>
 
-#include "hyposcope/control_set.hpp"
-#include "hyposcope/cost_map.hpp"
-#include "hyposcope/kinodynamics.hpp"
+#include "hyposcope/lattice/control_set.hpp"
+#include "hyposcope/world/cost_map.hpp"
+#include "hyposcope/lattice/kinodynamics.hpp"
 
 namespace hyposcope {
 namespace {

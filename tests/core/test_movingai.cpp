@@ -13,7 +13,7 @@
 #include <string>
 
 #include "temp_dir_test.hpp"
-#include "hyposcope/map_io.hpp"
+#include "hyposcope/world/map_io.hpp"
 
 namespace hyposcope {
 namespace {

@@ -4,8 +4,8 @@
 #include <cmath>
 #include <random>
 
-#include "hyposcope/heuristic.hpp"
-#include "hyposcope/planning_grid.hpp"
+#include "hyposcope/lattice/heuristic.hpp"
+#include "hyposcope/lattice/planning_grid.hpp"
 
 namespace hyposcope {
 namespace {

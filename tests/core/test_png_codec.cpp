@@ -14,8 +14,8 @@
 #include <iterator>
 #include <vector>
 
-#include "hyposcope/cost_map.hpp"
-#include "hyposcope/png_codec.hpp"
+#include "hyposcope/world/cost_map.hpp"
+#include "hyposcope/world/png_codec.hpp"
 
 namespace hyposcope {
 namespace {

@@ -12,8 +12,8 @@
 #include <sstream>
 #include <string>
 
-#include "hyposcope/map_io.hpp"
-#include "hyposcope/problem.hpp"
+#include "hyposcope/world/map_io.hpp"
+#include "hyposcope/problem/problem.hpp"
 
 namespace hyposcope {
 namespace {

@@ -8,8 +8,8 @@
 
 #include "search/emitter.hpp"
 #include "search/engine.hpp"
-#include "hyposcope/replay.hpp"
-#include "hyposcope/trace_metadata.hpp"
+#include "hyposcope/trace/replay.hpp"
+#include "hyposcope/trace/trace_metadata.hpp"
 #include "planner_fixtures.hpp"
 
 namespace hyposcope {

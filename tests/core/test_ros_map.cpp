@@ -15,8 +15,8 @@
 #include <string>
 
 #include "temp_dir_test.hpp"
-#include "hyposcope/map_io.hpp"
-#include "hyposcope/png_codec.hpp"
+#include "hyposcope/world/map_io.hpp"
+#include "hyposcope/world/png_codec.hpp"
 
 namespace hyposcope {
 namespace {

@@ -3,7 +3,7 @@
 #include <cmath>
 #include <numbers>
 
-#include "hyposcope/scene.hpp"
+#include "hyposcope/scene/scene.hpp"
 
 namespace hyposcope {
 namespace {

@@ -8,7 +8,7 @@
 #include <thread>
 #include <unordered_map>
 
-#include "hyposcope/search_space.hpp"
+#include "hyposcope/lattice/search_space.hpp"
 #include "search_space_fixtures.hpp"
 
 namespace hyposcope {

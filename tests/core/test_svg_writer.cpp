@@ -5,7 +5,7 @@
 #include <memory>
 #include <sstream>
 
-#include "hyposcope/svg_writer.hpp"
+#include "hyposcope/scene/svg_writer.hpp"
 
 namespace hyposcope {
 namespace {

@@ -5,8 +5,8 @@
 #include <cmath>
 #include <set>
 
-#include "hyposcope/control_set.hpp"
-#include "hyposcope/swath.hpp"
+#include "hyposcope/lattice/control_set.hpp"
+#include "hyposcope/lattice/swath.hpp"
 
 namespace hyposcope {
 namespace {

@@ -11,9 +11,9 @@
 #include <set>
 #include <string>
 
-#include "hyposcope/trace_codec.hpp"
-#include "hyposcope/trace_file.hpp"
-#include "hyposcope/trace_json.hpp"
+#include "hyposcope/trace/trace_codec.hpp"
+#include "hyposcope/trace/trace_file.hpp"
+#include "hyposcope/trace/trace_json.hpp"
 #include "trace/frame.hpp"
 #include "trace_fixtures.hpp"
 

@@ -11,9 +11,9 @@
 #include <sstream>
 
 #include "cli_runner.hpp"
-#include "hyposcope/trace.hpp"
-#include "hyposcope/trace_file.hpp"
-#include "hyposcope/trace_json.hpp"
+#include "hyposcope/trace/trace.hpp"
+#include "hyposcope/trace/trace_file.hpp"
+#include "hyposcope/trace/trace_json.hpp"
 #include "trace_fixtures.hpp"
 
 namespace hyposcope {

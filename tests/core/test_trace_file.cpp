@@ -11,10 +11,10 @@
 #include <regex>
 #include <set>
 
-#include "hyposcope/trace.hpp"
-#include "hyposcope/trace_codec.hpp"
-#include "hyposcope/trace_file.hpp"
-#include "hyposcope/trace_metadata.hpp"
+#include "hyposcope/trace/trace.hpp"
+#include "hyposcope/trace/trace_codec.hpp"
+#include "hyposcope/trace/trace_file.hpp"
+#include "hyposcope/trace/trace_metadata.hpp"
 #include "trace_fixtures.hpp"
 
 namespace hyposcope {

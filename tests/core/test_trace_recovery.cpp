@@ -10,8 +10,8 @@
 #include <chrono>
 #include <thread>
 
-#include "hyposcope/trace.hpp"
-#include "hyposcope/trace_file.hpp"
+#include "hyposcope/trace/trace.hpp"
+#include "hyposcope/trace/trace_file.hpp"
 #include "trace_fixtures.hpp"
 
 namespace hyposcope {

@@ -4,8 +4,8 @@
 
 #include <cmath>
 
-#include "hyposcope/trace_metadata.hpp"
-#include "hyposcope/trace_scene.hpp"
+#include "hyposcope/trace/trace_metadata.hpp"
+#include "hyposcope/scene/trace_scene.hpp"
 #include "planner_fixtures.hpp"
 
 namespace hyposcope {

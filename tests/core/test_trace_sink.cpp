@@ -4,7 +4,7 @@
 // the payload it was given, also when a kind with vectors is emitted again with fewer elements.
 #include <gtest/gtest.h>
 
-#include "hyposcope/trace_sink.hpp"
+#include "hyposcope/trace/trace_sink.hpp"
 #include "search/emitter.hpp"
 #include "trace_fixtures.hpp"
 

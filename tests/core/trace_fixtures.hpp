@@ -19,7 +19,7 @@
 #include <string>
 #include <vector>
 
-#include "hyposcope/events.hpp"
+#include "hyposcope/trace/events.hpp"
 
 namespace hyposcope::testing {
 

@@ -7,7 +7,7 @@
 #include <numbers>
 #include <vector>
 
-#include "hyposcope/scene.hpp"
+#include "hyposcope/scene/scene.hpp"
 
 namespace hyposcope::testing {
 

@@ -8,7 +8,7 @@
 #include <iterator>
 
 #include "hyposcope/render/offscreen.hpp"
-#include "hyposcope/svg_writer.hpp"
+#include "hyposcope/scene/svg_writer.hpp"
 #include "render/render_scenes.hpp"
 
 namespace hyposcope::render {

@@ -10,9 +10,9 @@
 #include <string>
 
 #include "cli_runner.hpp"
-#include "hyposcope/png_codec.hpp"
-#include "hyposcope/replay.hpp"
-#include "hyposcope/trace_scene.hpp"
+#include "hyposcope/world/png_codec.hpp"
+#include "hyposcope/trace/replay.hpp"
+#include "hyposcope/scene/trace_scene.hpp"
 
 namespace hyposcope {
 namespace {

@@ -7,8 +7,8 @@
 #include <cstdio>
 #include <sstream>
 
-#include "hyposcope/benchmark.hpp"
-#include "hyposcope/svg_writer.hpp"
+#include "hyposcope/bench/benchmark.hpp"
+#include "hyposcope/scene/svg_writer.hpp"
 
 namespace hyposcope {
 namespace {

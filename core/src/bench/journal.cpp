@@ -11,7 +11,7 @@
 #include <utility>
 
 #include "bench/json_fields.hpp"
-#include "io/json_io.hpp"
+#include "base/json_io.hpp"
 
 namespace hyposcope::bench {
 

@@ -11,8 +11,8 @@
 #include <string>
 #include <vector>
 
-#include "hyposcope/benchmark.hpp"
-#include "hyposcope/result.hpp"
+#include "hyposcope/bench/benchmark.hpp"
+#include "hyposcope/base/result.hpp"
 
 namespace hyposcope::bench {
 

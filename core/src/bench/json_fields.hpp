@@ -8,8 +8,8 @@
 #include <set>
 #include <string>
 
-#include "hyposcope/benchmark.hpp"
-#include "io/json_io.hpp"
+#include "hyposcope/bench/benchmark.hpp"
+#include "base/json_io.hpp"
 
 namespace hyposcope::benchjson {
 

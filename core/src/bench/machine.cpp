@@ -6,8 +6,8 @@
 #include <string>
 #include <thread>
 
-#include "hyposcope/benchmark.hpp"
-#include "hyposcope/build_info.hpp"
+#include "hyposcope/bench/benchmark.hpp"
+#include "hyposcope/base/build_info.hpp"
 
 namespace hyposcope {
 namespace {

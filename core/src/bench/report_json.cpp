@@ -6,8 +6,8 @@
 #include <optional>
 
 #include "bench/json_fields.hpp"
-#include "hyposcope/benchmark.hpp"
-#include "io/json_io.hpp"
+#include "hyposcope/bench/benchmark.hpp"
+#include "base/json_io.hpp"
 
 namespace hyposcope {
 namespace {

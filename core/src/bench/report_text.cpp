@@ -5,8 +5,8 @@
 #include <cstdio>
 #include <sstream>
 
-#include "hyposcope/benchmark.hpp"
-#include "io/json_io.hpp"
+#include "hyposcope/bench/benchmark.hpp"
+#include "base/json_io.hpp"
 
 namespace hyposcope {
 namespace {

@@ -13,8 +13,8 @@
 #include <utility>
 
 #include "bench/journal.hpp"
-#include "hyposcope/benchmark.hpp"
-#include "hyposcope/planner.hpp"
+#include "hyposcope/bench/benchmark.hpp"
+#include "hyposcope/search/planner.hpp"
 
 namespace hyposcope {
 namespace {

@@ -4,7 +4,7 @@
 #include <cmath>
 #include <limits>
 
-#include "hyposcope/bench_stats.hpp"
+#include "hyposcope/bench/bench_stats.hpp"
 
 namespace hyposcope {
 namespace {

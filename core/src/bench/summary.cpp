@@ -4,7 +4,7 @@
 #include <set>
 #include <tuple>
 
-#include "hyposcope/benchmark.hpp"
+#include "hyposcope/bench/benchmark.hpp"
 
 namespace hyposcope {
 namespace {

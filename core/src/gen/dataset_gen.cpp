@@ -2,9 +2,9 @@
 #include <ostream>
 
 #include "drive.hpp"
-#include "hyposcope/generator.hpp"
-#include "hyposcope/map_io.hpp"
-#include "hyposcope/rng.hpp"
+#include "hyposcope/gen/generator.hpp"
+#include "hyposcope/world/map_io.hpp"
+#include "hyposcope/base/rng.hpp"
 
 namespace hyposcope {
 

@@ -5,11 +5,11 @@
 #include <iomanip>
 #include <sstream>
 
-#include "../io/json_io.hpp"
-#include "hyposcope/map_io.hpp"
-#include "hyposcope/planner.hpp"
-#include "hyposcope/rng.hpp"
-#include "hyposcope/search_space.hpp"
+#include "base/json_io.hpp"
+#include "hyposcope/world/map_io.hpp"
+#include "hyposcope/search/planner.hpp"
+#include "hyposcope/base/rng.hpp"
+#include "hyposcope/lattice/search_space.hpp"
 
 namespace hyposcope::gen {
 

@@ -13,7 +13,7 @@
 #include <string>
 #include <vector>
 
-#include "hyposcope/generator.hpp"
+#include "hyposcope/gen/generator.hpp"
 
 namespace hyposcope::gen {
 

@@ -4,7 +4,7 @@
 #include <cmath>
 #include <string>
 
-#include "hyposcope/generator.hpp"
+#include "hyposcope/gen/generator.hpp"
 
 namespace hyposcope {
 

@@ -6,8 +6,8 @@
 
 #include "distance.hpp"
 #include "drive.hpp"
-#include "hyposcope/generator.hpp"
-#include "hyposcope/rng.hpp"
+#include "hyposcope/gen/generator.hpp"
+#include "hyposcope/base/rng.hpp"
 #include "paint.hpp"
 
 namespace hyposcope {

@@ -9,11 +9,11 @@
 #include <sstream>
 
 #include "drive.hpp"
-#include "hyposcope/generator.hpp"
-#include "hyposcope/map_io.hpp"
-#include "hyposcope/rng.hpp"
-#include "hyposcope/trace_metadata.hpp"
-#include "io/json_io.hpp"
+#include "hyposcope/gen/generator.hpp"
+#include "hyposcope/world/map_io.hpp"
+#include "hyposcope/base/rng.hpp"
+#include "hyposcope/trace/trace_metadata.hpp"
+#include "base/json_io.hpp"
 #include "route.hpp"
 
 namespace hyposcope {

@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "hyposcope/rng.hpp"
+#include "hyposcope/base/rng.hpp"
 
 namespace hyposcope::gen {
 

@@ -8,8 +8,8 @@
 #include <utility>
 #include <vector>
 
-#include "hyposcope/cost_map.hpp"
-#include "hyposcope/generator.hpp"
+#include "hyposcope/world/cost_map.hpp"
+#include "hyposcope/gen/generator.hpp"
 
 namespace hyposcope::gen {
 

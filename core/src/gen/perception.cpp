@@ -2,8 +2,8 @@
 #include <algorithm>
 #include <cmath>
 
-#include "hyposcope/generator.hpp"
-#include "hyposcope/rng.hpp"
+#include "hyposcope/gen/generator.hpp"
+#include "hyposcope/base/rng.hpp"
 #include "paint.hpp"
 
 namespace hyposcope {

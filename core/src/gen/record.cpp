@@ -5,9 +5,9 @@
 #include <system_error>
 
 #include "drive.hpp"
-#include "hyposcope/generator.hpp"
-#include "hyposcope/trace_metadata.hpp"
-#include "io/json_io.hpp"
+#include "hyposcope/gen/generator.hpp"
+#include "hyposcope/trace/trace_metadata.hpp"
+#include "base/json_io.hpp"
 
 namespace hyposcope {
 

@@ -7,7 +7,7 @@
 #include <queue>
 
 #include "distance.hpp"
-#include "hyposcope/rng.hpp"
+#include "hyposcope/base/rng.hpp"
 
 namespace hyposcope::gen {
 

@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "drive.hpp"
-#include "hyposcope/cost_map.hpp"
+#include "hyposcope/world/cost_map.hpp"
 
 namespace hyposcope::gen {
 

@@ -9,7 +9,7 @@
 #include <type_traits>
 #include <utility>
 
-#include "hyposcope/trace_sink.hpp"
+#include "hyposcope/trace/trace_sink.hpp"
 
 namespace hyposcope::search {
 

@@ -7,9 +7,9 @@
 #include <limits>
 #include <vector>
 
-#include "hyposcope/events.hpp"
-#include "hyposcope/lattice_state.hpp"
-#include "hyposcope/world_stack.hpp"
+#include "hyposcope/trace/events.hpp"
+#include "hyposcope/lattice/lattice_state.hpp"
+#include "hyposcope/world/world_stack.hpp"
 
 namespace hyposcope::search {
 

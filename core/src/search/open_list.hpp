@@ -7,7 +7,7 @@
 #include <utility>
 #include <vector>
 
-#include "hyposcope/events.hpp"
+#include "hyposcope/trace/events.hpp"
 
 namespace hyposcope::search {
 

@@ -1,10 +1,10 @@
-#include "hyposcope/planner.hpp"
+#include "hyposcope/search/planner.hpp"
 
 #include <cmath>
 
 #include "emitter.hpp"
 #include "engine.hpp"
-#include "hyposcope/search_space.hpp"
+#include "hyposcope/lattice/search_space.hpp"
 
 namespace hyposcope {
 

@@ -8,8 +8,8 @@
 #include <optional>
 
 #include "emitter.hpp"
-#include "hyposcope/planner.hpp"
-#include "hyposcope/search_space.hpp"
+#include "hyposcope/search/planner.hpp"
+#include "hyposcope/lattice/search_space.hpp"
 #include "node.hpp"
 #include "trajectory.hpp"
 

@@ -3,7 +3,7 @@
 
 #include <vector>
 
-#include "hyposcope/search_space.hpp"
+#include "hyposcope/lattice/search_space.hpp"
 
 namespace hyposcope::search {
 

@@ -28,7 +28,7 @@
 #define HYPOSCOPE_CRC_CLMUL 1
 #endif
 
-#include "hyposcope/trace_codec.hpp"
+#include "hyposcope/trace/trace_codec.hpp"
 #include "trace/frame.hpp"
 
 namespace hyposcope {

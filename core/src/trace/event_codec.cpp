@@ -10,7 +10,7 @@
 #include <string>
 #include <utility>
 
-#include "hyposcope/trace_codec.hpp"
+#include "hyposcope/trace/trace_codec.hpp"
 #include "trace/byte_io.hpp"
 #include "trace/event_codec_internal.hpp"
 

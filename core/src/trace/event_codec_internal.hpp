@@ -11,9 +11,9 @@
 #include <string>
 #include <vector>
 
-#include "hyposcope/events.hpp"
-#include "hyposcope/result.hpp"
-#include "hyposcope/trace_codec.hpp"
+#include "hyposcope/trace/events.hpp"
+#include "hyposcope/base/result.hpp"
+#include "hyposcope/trace/trace_codec.hpp"
 #include "trace/byte_io.hpp"
 
 namespace hyposcope::trace_detail {

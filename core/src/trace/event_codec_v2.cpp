@@ -13,7 +13,7 @@
 #include <utility>
 #include <variant>
 
-#include "hyposcope/trace_codec.hpp"
+#include "hyposcope/trace/trace_codec.hpp"
 #include "trace/byte_io.hpp"
 #include "trace/event_codec_internal.hpp"
 #include "trace/record_writer.hpp"

@@ -6,7 +6,7 @@
 #include <cstdio>
 #include <cstring>
 
-#include "hyposcope/trace_codec.hpp"
+#include "hyposcope/trace/trace_codec.hpp"
 #include "trace/byte_io.hpp"
 
 namespace hyposcope::trace_detail {

@@ -8,8 +8,8 @@
 #include <string>
 #include <vector>
 
-#include "hyposcope/result.hpp"
-#include "hyposcope/trace_file.hpp"
+#include "hyposcope/base/result.hpp"
+#include "hyposcope/trace/trace_file.hpp"
 
 namespace hyposcope::trace_detail {
 

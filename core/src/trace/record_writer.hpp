@@ -9,7 +9,7 @@
 #include <cstdint>
 #include <cstring>
 
-#include "hyposcope/trace_codec.hpp"
+#include "hyposcope/trace/trace_codec.hpp"
 
 namespace hyposcope::trace_detail {
 

@@ -4,8 +4,8 @@
 #include <algorithm>
 #include <cmath>
 
-#include "hyposcope/overloaded.hpp"
-#include "hyposcope/world_stack.hpp"
+#include "hyposcope/base/overloaded.hpp"
+#include "hyposcope/world/world_stack.hpp"
 #include "replay_data.hpp"
 
 namespace hyposcope {

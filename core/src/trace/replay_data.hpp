@@ -6,7 +6,7 @@
 #include <unordered_map>
 #include <vector>
 
-#include "hyposcope/replay.hpp"
+#include "hyposcope/trace/replay.hpp"
 
 namespace hyposcope {
 

@@ -2,7 +2,7 @@
 // and step out of reroutes.
 #include <algorithm>
 
-#include "hyposcope/overloaded.hpp"
+#include "hyposcope/base/overloaded.hpp"
 #include "replay_data.hpp"
 
 namespace hyposcope {

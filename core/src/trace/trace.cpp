@@ -1,5 +1,5 @@
 // Trace: the in-memory model and the summaries computed once when it is built.
-#include "hyposcope/trace.hpp"
+#include "hyposcope/trace/trace.hpp"
 
 #include <map>
 

@@ -2,7 +2,7 @@
 // (all bookmarks) and a new trailer go at the end; the event chunks and the footer stay untouched.
 #include <cstdio>
 
-#include "hyposcope/trace_file.hpp"
+#include "hyposcope/trace/trace_file.hpp"
 #include "trace/frame.hpp"
 
 namespace hyposcope {

@@ -2,7 +2,7 @@
 #include <cmath>
 #include <unordered_set>
 
-#include "hyposcope/replay.hpp"
+#include "hyposcope/trace/replay.hpp"
 
 namespace hyposcope {
 

@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <string>
 
-#include "hyposcope/trace_json.hpp"
+#include "hyposcope/trace/trace_json.hpp"
 
 namespace hyposcope {
 namespace {

@@ -1,7 +1,7 @@
 // Events to JSON and back. Encoders are one lambda per alternative (no catch-all); decoders are
 // one overload per alternative, selected by kind index, so a new kind fails to compile here.
-#include "hyposcope/overloaded.hpp"
-#include "hyposcope/trace_json.hpp"
+#include "hyposcope/base/overloaded.hpp"
+#include "hyposcope/trace/trace_json.hpp"
 
 #include <array>
 #include <cmath>

@@ -1,10 +1,10 @@
 // The standard trace metadata block and the content hashes of the maps it names.
-#include "hyposcope/trace_metadata.hpp"
+#include "hyposcope/trace/trace_metadata.hpp"
 
 #include <bit>
 #include <cstdio>
 
-#include "hyposcope/build_info.hpp"
+#include "hyposcope/base/build_info.hpp"
 
 namespace hyposcope {
 namespace {

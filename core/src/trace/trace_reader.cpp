@@ -5,8 +5,8 @@
 #include <cstring>
 #include <optional>
 
-#include "hyposcope/trace_codec.hpp"
-#include "hyposcope/trace_file.hpp"
+#include "hyposcope/trace/trace_codec.hpp"
+#include "hyposcope/trace/trace_file.hpp"
 #include "trace/byte_io.hpp"
 #include "trace/frame.hpp"
 #include "trace/trace_source.hpp"

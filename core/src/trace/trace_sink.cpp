@@ -1,6 +1,6 @@
 // RecordingSink's store: reserved ahead and backed by huge pages where the kernel allows (see
 // trace_sink.hpp for why: page faults, not copying, were most of what recording cost).
-#include "hyposcope/trace_sink.hpp"
+#include "hyposcope/trace/trace_sink.hpp"
 
 #include <algorithm>
 #include <cstdint>

@@ -7,7 +7,7 @@
 #include <memory>
 #include <vector>
 
-#include "hyposcope/result.hpp"
+#include "hyposcope/base/result.hpp"
 
 namespace hyposcope::trace_detail {
 

@@ -14,9 +14,9 @@
 #include <sys/mman.h>
 #endif
 
-#include "hyposcope/build_info.hpp"
-#include "hyposcope/trace_codec.hpp"
-#include "hyposcope/trace_file.hpp"
+#include "hyposcope/base/build_info.hpp"
+#include "hyposcope/trace/trace_codec.hpp"
+#include "hyposcope/trace/trace_file.hpp"
 #include "trace/frame.hpp"
 #include "trace/record_writer.hpp"
 

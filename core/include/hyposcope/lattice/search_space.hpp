@@ -1,0 +1,105 @@
+// The multi-world-hypothesis KEASL-style search space: lattice states, kinodynamic edges, their
+// per-hypothesis validity and traversal time, the goal test and the heuristic. The search
+// algorithms (ARA* and the five modes) see the world only through this class.
+//
+// Frame: the lattice is anchored at the start position, so lattice (0, 0) is the start exactly;
+// world position of lattice (i, j) = start + (i, j) * spacing. Every hypothesis is resampled once
+// at build time into a planning grid aligned with the lattice (resolution spacing / k, k integer),
+// so every primitive's swath is a list of cell offsets: collision checking is a lookup.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <limits>
+#include <memory>
+#include <vector>
+
+#include "hyposcope/lattice/control_set.hpp"
+#include "hyposcope/trace/events.hpp"
+#include "hyposcope/lattice/planning_grid.hpp"
+#include "hyposcope/problem/problem.hpp"
+
+namespace hyposcope {
+
+inline constexpr double kInfiniteCost = std::numeric_limits<double>::infinity();
+
+// One generated edge from a state along one primitive to one end speed.
+struct EdgeEval {
+  LatticeState to;
+  std::uint16_t primitive = 0;
+  std::uint32_t validityMask = 0;  // bit h: the swath is collision-free in hypothesis h
+  // bit h: collision-free AND kinodynamically feasible in h (duration[h] finite). An edge is usable
+  // in hypothesis h exactly when this bit is set; validityMask alone ignores the speed limits.
+  std::uint32_t feasibleMask = 0;
+  // Traversal time in seconds in each hypothesis (terrain differs per map); kInfiniteCost where
+  // the edge collides there or its speed change is infeasible there.
+  std::array<double, kMaxHypotheses> duration{};
+  // OutsideMap when the swath leaves the planning grid; Kinodynamic when the speed change is
+  // infeasible even on free terrain, or in every collision-free hypothesis; else Kept (the search
+  // mode decides validity from validityMask / feasibleMask).
+  EdgeVerdict verdict = EdgeVerdict::Kept;
+  [[nodiscard]] bool usableIn(std::size_t h) const { return ((feasibleMask >> h) & 1u) != 0; }
+};
+
+// Which hypotheses' free space the 2D heuristic may pass through.
+enum class FreeSpace : std::uint8_t {
+  Primary,      // SH: free in hypothesis 0
+  Every,        // VEH: free in every hypothesis
+  Any,          // PEH/GEH/GEGRH: free in at least one hypothesis
+};
+
+class SearchSpace {
+ public:
+  [[nodiscard]] static Result<SearchSpace> build(const Problem& problem);
+  SearchSpace(SearchSpace&&) noexcept;
+  SearchSpace& operator=(SearchSpace&&) noexcept;
+  ~SearchSpace();
+
+  [[nodiscard]] std::size_t numHypotheses() const;
+  [[nodiscard]] const ControlSet& controlSet() const;
+  [[nodiscard]] const LatticeParams& lattice() const;
+  [[nodiscard]] const VehicleParams& vehicle() const;
+  // The planning grid's geometry (resolution, extent, the cell of lattice (0, 0)).
+  [[nodiscard]] const GridFrame& gridFrame() const;
+
+  // The start snapped to the lattice: position exact, heading and speed to the nearest level.
+  [[nodiscard]] LatticeState startState() const;
+  // Bit h set when the vehicle footprint at s is collision-free in hypothesis h.
+  [[nodiscard]] std::uint32_t stateValidityMask(const LatticeState& s) const;
+  // Some lattice state inside the goal region is collision-free in the primary hypothesis.
+  [[nodiscard]] bool goalReachableInPrimary() const;
+  [[nodiscard]] bool isGoal(const LatticeState& s) const;
+
+  // Builds the heuristic table for a free-space choice (a 2D Dijkstra from the goal region); call
+  // before heuristic() with that choice. Preparing the same choice again is free.
+  void prepareHeuristic(FreeSpace freeSpace);
+  // Admissible lower bound on the traversal time from s to the goal region (docs/algorithms.md).
+  // Without a prepared table it is the straight-line bound. +infinity when the goal cannot be
+  // reached through that free space at all (so no path exists).
+  [[nodiscard]] double heuristic(const LatticeState& s, FreeSpace freeSpace) const;
+  // The same within one hypothesis (free = collision-free in h), for reroutes inside h.
+  void prepareHeuristicFor(std::size_t hypothesis);
+  [[nodiscard]] double heuristicIn(const LatticeState& s, std::size_t hypothesis) const;
+
+  // Every edge out of s: one per primitive from s.heading and per end speed index (all of them,
+  // including unusable ones with their verdict). Replaces the contents of out; allocates nothing
+  // once out has capacity.
+  void successors(const LatticeState& s, std::vector<EdgeEval>& out) const;
+  // The single edge from s along primitive id to end speed index (used by reroutes and revision).
+  [[nodiscard]] EdgeEval evaluate(const LatticeState& s, std::uint16_t primitive, std::uint8_t endSpeed) const;
+
+  // World pose and speed of a lattice state.
+  [[nodiscard]] Pose2 pose(const LatticeState& s) const;
+  [[nodiscard]] double speed(const LatticeState& s) const;
+  // Dense poses along an edge with the speed profile used for its time in hypothesis h (one per
+  // primitive sample; replaces out). Speeds are meaningful only where the edge is feasible in h.
+  void edgeTrajectory(const LatticeState& from, std::uint16_t primitive, std::uint8_t endSpeed,
+                      std::size_t hypothesis, std::vector<TrajectoryPose>& out) const;
+
+ private:
+  SearchSpace();
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace hyposcope

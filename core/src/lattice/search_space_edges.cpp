@@ -1,0 +1,135 @@
+// SearchSpace edges: swath collision checks, per-hypothesis kinematics, trajectories.
+// The hot path (successors) reads precomputed offsets and allocates nothing beyond `out`.
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include "hyposcope/lattice/search_space.hpp"
+#include "lattice/search_space_impl.hpp"
+
+namespace hyposcope {
+namespace {
+
+// Collision and terrain of one primitive's swath placed at a start cell, per hypothesis.
+struct SwathCheck {
+  bool inside = false;
+  std::uint32_t mask = 0;                        // bit h: no blocked cell in h
+  std::array<std::uint8_t, kMaxHypotheses> maxCost{};  // costliest traversable cell, where valid
+};
+
+SwathCheck checkSwath(const SearchSpaceState& m, const PrimitiveData& d, const LatticeState& s) {
+  SwathCheck r;
+  if (!m.cellOf(s)) return r;
+  const CellIndex c = m.latticeCell(s);
+  if (!m.boxInside(c, d.minDx, d.maxDx, d.minDy, d.maxDy)) return r;
+  r.inside = true;
+  const std::size_t base = m.frame.index(c.x, c.y);
+  for (std::size_t h = 0; h < m.effective.size(); ++h) {
+    const std::uint8_t* layer = m.effective[h].data() + base;
+    // Cheap pre-check: the cells under the path's centre line.
+    bool blocked = false;
+    for (const std::int32_t off : d.centres) {
+      if (layer[off] == kBlockedCost) {
+        blocked = true;
+        break;
+      }
+    }
+    if (blocked) continue;
+    std::uint8_t worst = 0;
+    for (const std::int32_t off : d.cells) worst = std::max(worst, layer[off]);
+    if (worst == kBlockedCost) continue;
+    r.mask |= 1u << h;
+    r.maxCost[h] = worst;
+  }
+  return r;
+}
+
+// Kinematics of the edge in a hypothesis whose swath's costliest cell is maxCost.
+EdgeKinematics kinematicsIn(const SearchSpaceState& m, const PrimitiveData& d, std::uint8_t v0, std::uint8_t v1,
+                            std::uint8_t maxCost) {
+  const EdgeKinematics& free = d.freeTerrain[v0 * m.levels() + v1];
+  if (!free.feasible || maxCost == 0) return free;
+  const double cap = terrainSpeedCap(m.vehicle, maxCost);
+  if (free.maxSpeed <= cap + kSpeedTolerance) return free;
+  return integrateEdge(d.profile, m.vehicle, m.lattice.speedLevels[v0], m.lattice.speedLevels[v1], cap);
+}
+
+void fillEdge(const SearchSpaceState& m, const Primitive& p, const PrimitiveData& d, const SwathCheck& check,
+              const LatticeState& s, std::uint8_t v1, EdgeEval& e) {
+  e.to = LatticeState{s.x + p.dx, s.y + p.dy, p.endHeading, v1};
+  e.primitive = p.id;
+  e.duration.fill(kInfiniteCost);
+  e.validityMask = 0;
+  e.feasibleMask = 0;
+  if (!check.inside) {
+    e.verdict = EdgeVerdict::OutsideMap;
+    return;
+  }
+  e.validityMask = check.mask;
+  if (!d.freeTerrain[s.speed * m.levels() + v1].feasible) {
+    e.verdict = EdgeVerdict::Kinodynamic;
+    return;
+  }
+  for (std::size_t h = 0; h < m.effective.size(); ++h) {
+    if (((check.mask >> h) & 1u) == 0) continue;
+    const EdgeKinematics k = kinematicsIn(m, d, s.speed, v1, check.maxCost[h]);
+    if (!k.feasible) continue;
+    e.duration[h] = k.duration;
+    e.feasibleMask |= 1u << h;
+  }
+  e.verdict = (check.mask != 0 && e.feasibleMask == 0) ? EdgeVerdict::Kinodynamic : EdgeVerdict::Kept;
+}
+
+}  // namespace
+
+void SearchSpace::successors(const LatticeState& s, std::vector<EdgeEval>& out) const {
+  const Impl& m = *impl_;
+  out.clear();
+  if (s.heading >= kNumHeadings || s.speed >= m.levels()) return;
+  const auto levels = static_cast<std::uint8_t>(m.levels());
+  for (const std::uint16_t id : m.controls.idsFrom(s.heading)) {
+    const PrimitiveData& d = m.primitives[id];
+    const SwathCheck check = checkSwath(m, d, s);
+    const Primitive& p = m.controls.at(id);
+    for (std::uint8_t v1 = 0; v1 < levels; ++v1) {
+      fillEdge(m, p, d, check, s, v1, out.emplace_back());
+    }
+  }
+}
+
+EdgeEval SearchSpace::evaluate(const LatticeState& s, std::uint16_t primitive, std::uint8_t endSpeed) const {
+  const Impl& m = *impl_;
+  const Primitive& p = m.controls.at(primitive);
+  if (p.startHeading != s.heading || endSpeed >= m.levels() || s.speed >= m.levels()) {
+    throw std::invalid_argument("SearchSpace::evaluate: primitive, heading or speed index does not match");
+  }
+  const PrimitiveData& d = m.primitives[primitive];
+  EdgeEval e;
+  fillEdge(m, p, d, checkSwath(m, d, s), s, endSpeed, e);
+  return e;
+}
+
+void SearchSpace::edgeTrajectory(const LatticeState& from, std::uint16_t primitive, std::uint8_t endSpeed,
+                                 std::size_t hypothesis, std::vector<TrajectoryPose>& out) const {
+  const Impl& m = *impl_;
+  const Primitive& p = m.controls.at(primitive);
+  const PrimitiveData& d = m.primitives[primitive];
+  if (hypothesis >= m.effective.size() || endSpeed >= m.levels() || from.speed >= m.levels()) {
+    throw std::invalid_argument("SearchSpace::edgeTrajectory: hypothesis or speed index out of range");
+  }
+  const SwathCheck check = checkSwath(m, d, from);
+  const std::uint8_t cost = ((check.mask >> hypothesis) & 1u) != 0 ? check.maxCost[hypothesis] : 0;
+  std::vector<double> speeds;
+  edgeSpeedProfile(d.profile, m.vehicle, m.lattice.speedLevels[from.speed], m.lattice.speedLevels[endSpeed],
+                   cost == 0 ? m.vehicle.maxSpeed : terrainSpeedCap(m.vehicle, cost), speeds);
+  const Pose2 origin = pose(from);
+  out.clear();
+  out.reserve(p.samples.size());
+  for (std::size_t i = 0; i < p.samples.size(); ++i) {
+    const auto& smp = p.samples[i];
+    out.push_back(TrajectoryPose{static_cast<float>(origin.x + smp.x), static_cast<float>(origin.y + smp.y),
+                                 static_cast<float>(smp.heading), static_cast<float>(speeds[i])});
+  }
+}
+
+}  // namespace hyposcope

@@ -1,0 +1,71 @@
+// SearchSpace's private state, shared by search_space.cpp (build, states, heuristic) and
+// search_space_edges.cpp (successors, evaluate, trajectories).
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <optional>
+#include <vector>
+
+#include "hyposcope/lattice/kinodynamics.hpp"
+#include "hyposcope/lattice/planning_grid.hpp"
+#include "hyposcope/lattice/search_space.hpp"
+#include "hyposcope/lattice/swath.hpp"
+
+namespace hyposcope {
+
+// Everything precomputed for one primitive on this search space's grid.
+struct PrimitiveData {
+  std::vector<std::int32_t> cells;    // swath as linear offsets from the start cell
+  std::vector<std::int32_t> centres;  // the sample centre cells only (the cheap pre-check)
+  std::int32_t minDx = 0, maxDx = 0, minDy = 0, maxDy = 0;
+  ProfileInputs profile;
+  // Kinematics on free terrain (terrain cap = maxSpeed), index v0 * levels + v1. A tighter
+  // terrain cap leaves a feasible result unchanged when its maxSpeed is within the cap, and can
+  // never make an infeasible one feasible.
+  std::vector<EdgeKinematics> freeTerrain;
+};
+
+// Swaths cached per (primitive, grid resolution): one grid per search space, so one table.
+struct SwathTable {
+  double resolution = 0.0;
+  std::vector<Swath> swaths;  // by primitive id
+};
+
+struct FootprintData {
+  std::vector<std::int32_t> cells;
+  std::int32_t minDx = 0, maxDx = 0, minDy = 0, maxDy = 0;
+};
+
+// The data lives in a namespace-level struct so that helpers in the .cpp files can take it.
+struct SearchSpaceState {
+  VehicleParams vehicle;
+  LatticeParams lattice;
+  PlannerParams planner;
+  GoalRegion goal;
+  StartState start;
+  ControlSet controls;
+  GridFrame frame;
+  std::vector<std::vector<std::uint8_t>> effective;  // per hypothesis, 0..253 or kBlockedCost
+  SwathTable swathTable;
+  std::vector<PrimitiveData> primitives;             // by primitive id
+  std::array<FootprintData, kNumHeadings> footprints;
+  LatticeState startState;
+  std::array<std::vector<std::uint32_t>, 3> freeSpaceSteps;     // by FreeSpace, empty until prepared
+  std::vector<std::vector<std::uint32_t>> hypothesisSteps;      // by hypothesis, empty until prepared
+
+  [[nodiscard]] std::size_t levels() const { return lattice.speedLevels.size(); }
+  // Linear index of the cell of a lattice position, or nullopt outside the grid.
+  [[nodiscard]] std::optional<std::size_t> cellOf(const LatticeState& s) const;
+  [[nodiscard]] bool boxInside(const CellIndex& c, std::int32_t minDx, std::int32_t maxDx, std::int32_t minDy,
+                               std::int32_t maxDy) const {
+    return c.x + minDx >= 0 && c.y + minDy >= 0 && c.x + maxDx < frame.width && c.y + maxDy < frame.height;
+  }
+  [[nodiscard]] CellIndex latticeCell(const LatticeState& s) const { return frame.latticeToCell(s.x, s.y); }
+  [[nodiscard]] double heuristicFromSteps(const LatticeState& s, const std::vector<std::uint32_t>& steps) const;
+  [[nodiscard]] std::vector<std::uint8_t> freeMask(FreeSpace fs) const;
+};
+
+struct SearchSpace::Impl : SearchSpaceState {};
+
+}  // namespace hyposcope
