@@ -356,7 +356,7 @@ TEST(Replay, RefusesStepsBeyondTheTraceAndSurvivesInconsistentEvents) {
     bad.push_back(std::move(e));
   };
   push(0, NodeExpanded{5, 1.0, 2.0});
-  push(0, NodeCostImproved{0xFFFFFF00u, 3, 1.0, 1.0, true, {}});
+  push(0, NodeCostImproved{0xFFFFFF00u, 3, 0, 1.0, 1.0, true, {}});
   push(9, NodeExpanded{0, 0.0, 0.0});
   push(0, RerouteFinished{77, true, 1.0, 3, {}});
   push(0, RerouteStarted{4, 1, 123, kNoNode, 0, 0.0});

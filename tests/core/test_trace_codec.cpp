@@ -96,7 +96,7 @@ TEST(TraceCodec, EdgesOfAnExpansionTakeTheShortForms) {
       {100, 0, t, NodeExpanded{7, 1.5, 2.5}},
       {101, 0, t, EdgeGenerated{7, kNoNode, a, 12, 0b111, EdgeVerdict::Kinodynamic, 0.75}},
       {102, 0, t, EdgeGenerated{7, 40, b, 13, 0b111, EdgeVerdict::Kept, 0.75}},
-      {103, 0, t, NodeCostImproved{40, 7, 2.25, 1.75, true, {}}},
+      {103, 0, t, NodeCostImproved{40, 7, 13, 2.25, 1.75, true, {}}},
       {104, 0, t, EdgeGenerated{7, 41, a, 300, 0b011, EdgeVerdict::NotImproving, 1.25}},
   };
   std::vector<std::size_t> sizes;
@@ -131,10 +131,11 @@ TEST(TraceCodec, EdgesOfAnExpansionTakeTheShortForms) {
   EXPECT_EQ(bytes[e2 + 2], 41);
   EXPECT_EQ(bytes[e2 + 3], 2);
   EXPECT_EQ(bytes[e2 + 4], 1);
-  // Its cost update: tag (4 | NEXT | EDGE | OPEN), g, h, no per-hypothesis costs.
+  // Its cost update: tag (4 | NEXT | EDGE | OPEN | PRIMITIVE: the edge's), g, h, no
+  // per-hypothesis costs.
   const std::size_t n1 = e2 + sizes[2];
   EXPECT_EQ(sizes[3], 1u + 16 + 1);
-  EXPECT_EQ(bytes[n1], 0x04 | 0x10 | 0x20 | 0x40);
+  EXPECT_EQ(bytes[n1], 0x04 | 0x10 | 0x20 | 0x40 | 0x80);
   // Third edge: a new mask and cost, a two-byte primitive (300).
   EXPECT_EQ(sizes[4], 1u + 1 + 1 + 1 + 1 + 1 + 2 + 1 + 8);
   auto back = decodeTraceEvents(bytes, 100, static_cast<std::uint32_t>(events.size()), "short forms");
@@ -271,7 +272,7 @@ TEST(TraceCodec, RecordsDecodeOnlyWithTheirOwnVersion) {
   EXPECT_EQ(firstDifference(*v1, *trace->readChunk(0)), -1);
   auto asV2 = decodeTraceEvents(*raw, c.firstSeq, c.eventCount, "v1 as v2", 2);
   EXPECT_TRUE(!asV2.ok() || firstDifference(*v1, *asV2) != -1);
-  EXPECT_EQ(decodeTraceEvents(*raw, c.firstSeq, c.eventCount, "v3", 3).error().kind, ErrorKind::Version);
+  EXPECT_EQ(decodeTraceEvents(*raw, c.firstSeq, c.eventCount, "v4", 4).error().kind, ErrorKind::Version);
   EXPECT_EQ(decodeTraceEvents(*raw, c.firstSeq, c.eventCount, "v0", 0).error().kind, ErrorKind::Version);
 }
 
@@ -295,7 +296,7 @@ TEST(TraceCodec, RepeatedTimesRoundTripAfterEveryKindOfTime) {
   TraceRecordState state = traceChunkStart(0);
   state.prevTimeNs = 1'000;
   encodeTraceEvent(Event{5, 0, 0.0, GoalReached{1, 2.0}}, state, one);
-  EXPECT_EQ(one.size(), 3u + 2 + 1 + 8);
+  EXPECT_EQ(one.size(), 3u + 2 + 1 + 8 + 1);
   EXPECT_EQ(state.prevTimeNs, 0);
 }
 

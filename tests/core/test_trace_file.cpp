@@ -196,12 +196,12 @@ TEST(TraceFile, BookmarkOnARecoveredFileWritesAFooterFirst) {
 TEST(TraceFile, RefusesNewerAndUnknownVersionsNamingThem) {
   const auto path = writeTrace("version", allKindsEvents());
   auto bytes = readBytes(path);
-  bytes[8] = 3;  // format version, little-endian u32 at offset 8
-  auto r = TraceFile::openBytes(bytes, "v3");
+  bytes[8] = 4;  // format version, little-endian u32 at offset 8
+  auto r = TraceFile::openBytes(bytes, "v4");
   ASSERT_FALSE(r.ok());
   EXPECT_EQ(r.error().kind, ErrorKind::Version);
-  EXPECT_NE(r.error().message.find("format version 3 is newer"), std::string::npos) << r.error().message;
-  EXPECT_NE(r.error().message.find("versions 1 to 2"), std::string::npos) << r.error().message;
+  EXPECT_NE(r.error().message.find("format version 4 is newer"), std::string::npos) << r.error().message;
+  EXPECT_NE(r.error().message.find("versions 1 to 3"), std::string::npos) << r.error().message;
   bytes[8] = 0;
   EXPECT_EQ(TraceFile::openBytes(bytes).error().kind, ErrorKind::Version);
 }
@@ -251,20 +251,20 @@ TEST(TraceFile, DamagedFooterFallsBackToScanning) {
 
 // Every committed sample tests/data/traces/trace_v<N>.hpstrace must keep loading, and the current
 // version must have one. HYPOSCOPE_REGENERATE_TRACE_SAMPLES=1 rewrites the current version's sample
-// (from sampleV2Events(): change this when version 3 arrives, and never touch older samples).
+// (from sampleV3Events(): change this when version 4 arrives, and never touch older samples).
 TEST(TraceFile, EveryCommittedFormatVersionStillLoads) {
   const fs::path dir = fs::path(HYPOSCOPE_SOURCE_DIR) / "tests/data/traces";
   const fs::path current = dir / ("trace_v" + std::to_string(kTraceFormatVersion) + ".hpstrace");
-  static_assert(kTraceFormatVersion == 2, "a new format version needs its own frozen sample events");
+  static_assert(kTraceFormatVersion == 3, "a new format version needs its own frozen sample events");
   if (const char* regen = std::getenv("HYPOSCOPE_REGENERATE_TRACE_SAMPLES"); regen && std::string(regen) == "1") {
     fs::create_directories(dir);
     fs::remove(current);
     // Raw chunks aligned on 4 KiB, so the sample holds both padded chunks (closed by size) and
     // unpadded ones (closed by the event count).
-    auto sink = TraceFileSink::create(current, nlohmann::json::parse(kSampleV2Metadata),
-                                      TraceWriteOptions{kSampleV2ChunkEvents, kSampleV2ChunkBytes, false});
+    auto sink = TraceFileSink::create(current, nlohmann::json::parse(kSampleV3Metadata),
+                                      TraceWriteOptions{kSampleV3ChunkEvents, kSampleV3ChunkBytes, false});
     ASSERT_TRUE(sink.ok());
-    for (const Event& e : sampleV2Events()) (*sink)->record(e);
+    for (const Event& e : sampleV3Events()) (*sink)->record(e);
     ASSERT_TRUE((*sink)->close().ok());
     ASSERT_TRUE(appendTraceBookmark(current, "first solution", 20).ok());
   }
@@ -293,7 +293,8 @@ TEST(TraceFile, EveryCommittedFormatVersionStillLoads) {
     std::vector<Event> events;
   };
   const Sample samples[] = {{1, kSampleV1Metadata, sampleV1Events()},
-                            {2, kSampleV2Metadata, sampleV2Events()}};
+                            {2, kSampleV2Metadata, sampleV2Events()},
+                            {3, kSampleV3Metadata, sampleV3Events()}};
   for (const Sample& sample : samples) {
     auto file = TraceFile::open(dir / ("trace_v" + std::to_string(sample.version) + ".hpstrace"));
     ASSERT_TRUE(file.ok()) << "version " << sample.version;

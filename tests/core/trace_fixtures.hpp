@@ -40,8 +40,9 @@ class SplitMix64 {
   std::uint64_t s_;
 };
 
-// One event of each kind, in variant order, with non-trivial and edge values.
-inline std::vector<Event> allKindsEvents() {
+// One event of each kind, in variant order, with non-trivial and edge values. Without
+// `version3Fields`, the fields format version 3 added keep their defaults (the frozen v1 sample).
+inline std::vector<Event> allKindsEvents(bool version3Fields = true) {
   const double nan = std::numeric_limits<double>::quiet_NaN();
   const double inf = std::numeric_limits<double>::infinity();
   std::vector<Event> v;
@@ -54,8 +55,9 @@ inline std::vector<Event> allKindsEvents() {
   add(0, 3e-6, EdgeGenerated{123456, kNoNode, LatticeState{std::numeric_limits<std::int32_t>::min(),
                                                           std::numeric_limits<std::int32_t>::max(), 9, 255},
                              0xFFFF, 0b101, EdgeVerdict::TargetInvalid, -0.0});
-  add(0, 4e-6, NodeCostImproved{kNoNode - 1, kNoNode, inf, -inf, false, {1.5, inf}});
-  add(0, 5e-6, GoalReached{42, std::numeric_limits<double>::denorm_min()});
+  add(0, 4e-6, NodeCostImproved{kNoNode - 1, kNoNode, std::uint16_t(version3Fields ? 0xFFFF : 0), inf, -inf, false, {1.5, inf}});
+  add(0, 5e-6, GoalReached{42, std::numeric_limits<double>::denorm_min(),
+                           version3Fields ? GoalOutcome::Evaluate : GoalOutcome::Accepted});
   add(0, 6e-6, DivergenceFound{42, 2, kNoNode});
   add(0, 7e-6, RerouteStarted{7, 2, 40, kNoNode, std::numeric_limits<std::int64_t>::min(), 0.125});
   add(7, 8e-6, RerouteFinished{7, true, 12.5, std::numeric_limits<std::uint64_t>::max(),
@@ -79,6 +81,9 @@ struct SyntheticOptions {
   // As the planner emits them: an expansion's edges and cost updates take its time (the default,
   // false, keeps the frozen streams: a clock tick per edge).
   bool edgesShareTime = false;
+  // Fill the fields format version 3 added (goal outcome, the cost update's primitive); the
+  // frozen v1 and v2 samples leave them at their defaults, as those versions stored nothing.
+  bool version3Fields = true;
 };
 
 // An endless stream of plausible search events; next() returns them in seq order.
@@ -151,7 +156,7 @@ class SyntheticSearch {
       const double cost = edgeCost(primitive, s.speed, rng_.below(4));
       emit(ctx, EdgeGenerated{n, to, s, primitive, mask, verdict, cost});
       if (verdict == EdgeVerdict::Kept) {
-        emit(ctx, NodeCostImproved{to, n, g + cost, std::max(0.0, h - cost * 0.9), rng_.below(20) != 0, {}});
+        emit(ctx, NodeCostImproved{to, n, o_.version3Fields ? primitive : std::uint16_t(0), g + cost, std::max(0.0, h - cost * 0.9), rng_.below(20) != 0, {}});
       }
     }
   }
@@ -169,7 +174,7 @@ class SyntheticSearch {
     sinceSolution_ = 0;
     const NodeId goal = mainNodes_ - 1;
     const double g = 0.8 * std::sqrt(static_cast<double>(goal));
-    emit(0, GoalReached{goal, g});
+    emit(0, GoalReached{goal, g, o_.version3Fields ? GoalOutcome::Evaluate : GoalOutcome::Accepted});
     emit(0, DivergenceFound{goal, 1, goal / 2});
     const ContextId ctx = nextContext_++;
     emit(0, RerouteStarted{ctx, 1, goal / 2, kNoNode, 20000, 0.25});
@@ -253,10 +258,10 @@ inline bool sameEvent(const Event& a, const Event& b) {
           return x.from == y.from && x.to == y.to && x.toState == y.toState && x.primitive == y.primitive &&
                  x.validityMask == y.validityMask && x.verdict == y.verdict && bitsEqual(x.cost, y.cost);
         } else if constexpr (std::is_same_v<T, NodeCostImproved>) {
-          return x.node == y.node && x.parent == y.parent && bitsEqual(x.g, y.g) && bitsEqual(x.h, y.h) &&
-                 x.inOpen == y.inOpen && bitsEqual(x.perHypothesis, y.perHypothesis);
+          return x.node == y.node && x.parent == y.parent && x.primitive == y.primitive && bitsEqual(x.g, y.g) &&
+                 bitsEqual(x.h, y.h) && x.inOpen == y.inOpen && bitsEqual(x.perHypothesis, y.perHypothesis);
         } else if constexpr (std::is_same_v<T, GoalReached>) {
-          return x.node == y.node && bitsEqual(x.g, y.g);
+          return x.node == y.node && bitsEqual(x.g, y.g) && x.outcome == y.outcome;
         } else if constexpr (std::is_same_v<T, DivergenceFound>) {
           return x.goalNode == y.goalNode && x.hypothesis == y.hypothesis && x.divergenceNode == y.divergenceNode;
         } else if constexpr (std::is_same_v<T, RerouteStarted>) {
@@ -296,8 +301,8 @@ inline long firstDifference(const std::vector<Event>& a, const std::vector<Event
 // synthetic search (seqs shifted past the first part). Never change it; a new format version gets
 // its own sample and its own frozen list.
 inline std::vector<Event> sampleV1Events() {
-  auto v = allKindsEvents();
-  SyntheticSearch search(20240601, SyntheticOptions{3, 400, 60});
+  auto v = allKindsEvents(false);
+  SyntheticSearch search(20240601, SyntheticOptions{3, 400, 60, false, false});
   for (Event e : search.run(1500)) {
     e.seq += 2000;
     v.push_back(std::move(e));
@@ -313,13 +318,35 @@ inline const char* kSampleV1Metadata =
 // records take version 2's short forms), with seqs shifted past the rest. Never change it.
 inline std::vector<Event> sampleV2Events() {
   auto v = sampleV1Events();
-  SyntheticSearch search(20261214, SyntheticOptions{3, 300, 40, true});
+  SyntheticSearch search(20261214, SyntheticOptions{3, 300, 40, true, false});
   for (Event e : search.run(1500)) {
     e.seq += 10000;
     v.push_back(std::move(e));
   }
   return v;
 }
+
+// The frozen content of tests/data/traces/trace_v3.hpstrace: the v2 sample's events, then one
+// event of each kind and a synthetic search with the fields version 3 added, seqs shifted past
+// the rest. Never change it.
+inline constexpr std::uint32_t kSampleV3ChunkEvents = 200;
+inline constexpr std::size_t kSampleV3ChunkBytes = 4096;
+inline std::vector<Event> sampleV3Events() {
+  auto v = sampleV2Events();
+  std::uint64_t seq = 20000;
+  for (Event e : allKindsEvents(true)) {
+    e.seq = seq++;
+    v.push_back(std::move(e));
+  }
+  SyntheticSearch search(20261221, SyntheticOptions{3, 300, 40, true, true});
+  for (Event e : search.run(1500)) {
+    e.seq += 30000;
+    v.push_back(std::move(e));
+  }
+  return v;
+}
+inline const char* kSampleV3Metadata =
+    R"({"format":"hyposcope-trace-metadata","version":1,"problem":{"name":"sample_v3"},"mode":"gegrh"})";
 inline constexpr std::uint32_t kSampleV2ChunkEvents = 200;
 inline constexpr std::size_t kSampleV2ChunkBytes = 4096;
 inline const char* kSampleV2Metadata =

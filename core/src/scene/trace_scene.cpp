@@ -323,7 +323,7 @@ Result<Scene> buildScene(const TraceState& s, const SceneSource& source, const T
 
   std::vector<ScenePanelSpec> panels = o.panels;
   if (panels.empty()) {
-    const bool multi = s.mode() == Mode::PEH || s.mode() == Mode::GEH || s.mode() == Mode::GEGRH;
+    const bool multi = isMultiHypothesis(s.mode());
     const std::uint32_t n = multi ? std::min<std::uint32_t>(hyps, 3) : 1;
     for (std::uint32_t h = 0; h < n; ++h) panels.push_back({{h}, ""});
   }

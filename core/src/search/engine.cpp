@@ -131,6 +131,7 @@ void Engine::updateCost(NodeId from, const EdgeEval& e, NodeId to, const std::ar
     emitter_.emitInPlace<NodeCostImproved>(0, [&](NodeCostImproved& ev) {
       ev.node = to;
       ev.parent = from;
+      ev.primitive = e.primitive;
       ev.g = m.g;
       ev.h = m.h;
       ev.inOpen = m.status == NodeStatus::Open;
@@ -214,7 +215,10 @@ bool Engine::improvePath() {
     const NodeId n = open_.pop();        // n <- OPEN.pop()
     nodes_[n].status = NodeStatus::Closed;  // CLOSED <- n
     if (nodes_[n].isGoal) {              // if n is goal:
-      if (emitter_.on()) emitter_.emit(0, GoalReached{n, nodes_[n].g});
+      if (emitter_.on()) {
+        const bool accepted = !multiHypothesis() || nodes_[n].evaluated;  // as onGoalPopped decides
+        emitter_.emit(0, GoalReached{n, nodes_[n].g, accepted ? GoalOutcome::Accepted : GoalOutcome::Evaluate});
+      }
       if (onGoalPopped(n)) return true;
       continue;
     }

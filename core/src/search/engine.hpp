@@ -45,7 +45,7 @@ class Engine {
   bool timeUp();
 
   // Mode rules.
-  [[nodiscard]] bool multiHypothesis() const { return mode_ == Mode::PEH || mode_ == Mode::GEH || mode_ == Mode::GEGRH; }
+  [[nodiscard]] bool multiHypothesis() const { return isMultiHypothesis(mode_); }
   [[nodiscard]] bool edgeAllowed(const EdgeEval& e) const;
   // Per-hypothesis g of `to` reached from `from` along e (no reroutes): GEH/GEGRH and the base of PEH.
   [[nodiscard]] std::array<double, kMaxHypotheses> plainCosts(const Node& from, const EdgeEval& e) const;

@@ -114,6 +114,7 @@ RerouteResult Rerouter::run(const RerouteRequest& req) {
         emitter_.emitInPlace<NodeCostImproved>(ctx, [&](NodeCostImproved& ev) {
           ev.node = m;
           ev.parent = n;
+          ev.primitive = e.primitive;
           ev.g = sm.g;
           ev.h = sm.h;
           ev.inOpen = true;

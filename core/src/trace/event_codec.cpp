@@ -204,7 +204,7 @@ Result<std::vector<Event>> decodeTraceEvents(std::span<const std::uint8_t> bytes
   std::vector<Event> events;
   events.reserve(count);
   const Result<void> decoded = version == 1 ? trace_detail::decodeRecordsV1(r, firstSeq, count, where, events)
-                                            : trace_detail::decodeRecordsV2(r, firstSeq, count, where, events);
+                                            : trace_detail::decodeRecordsV2(r, firstSeq, count, where, events, version);
   if (!decoded) return decoded.error();
   // Version 2 chunks may end in padding: zero bytes that make the frame end on an alignment
   // boundary of the file.

@@ -22,6 +22,7 @@ namespace hyposcope::trace_detail {
 constexpr std::uint8_t kLastMode = static_cast<std::uint8_t>(Mode::GEGRH);
 constexpr std::uint8_t kLastVerdict = static_cast<std::uint8_t>(EdgeVerdict::TargetInvalid);
 constexpr std::uint8_t kLastReason = static_cast<std::uint8_t>(FinishReason::Invalid);
+constexpr std::uint8_t kLastGoalOutcome = static_cast<std::uint8_t>(GoalOutcome::Evaluate);
 
 // The fields of a record of kind `kind` (< kEventKindCount) in the version 1 layout: every field
 // in declaration order, encoded by type.
@@ -43,7 +44,9 @@ constexpr double kMaxNsTime = 1e9;
 // The caller checks what follows the last record.
 [[nodiscard]] Result<void> decodeRecordsV1(ByteReader& r, std::uint64_t firstSeq, std::uint32_t count,
                                            const std::string& where, std::vector<Event>& events);
+// Versions 2 and 3 (3 adds two fields).
 [[nodiscard]] Result<void> decodeRecordsV2(ByteReader& r, std::uint64_t firstSeq, std::uint32_t count,
-                                           const std::string& where, std::vector<Event>& events);
+                                           const std::string& where, std::vector<Event>& events,
+                                           std::uint32_t version);
 
 }  // namespace hyposcope::trace_detail

@@ -1,5 +1,6 @@
-// Format version 2's event records (docs/trace_format.md, "Event record, version 2"), written and
-// read: a tag byte (kind and flags); unless the record continues the previous one (next seq, same
+// Format versions 2 and 3's event records (docs/trace_format.md, "Event record, version 3" and
+// "version 2"); version 3 is written, both are read. Version 3 adds goal_reached's outcome byte
+// and node_cost_improved's primitive (left out when it equals the previous edge's). A tag byte (kind and flags); unless the record continues the previous one (next seq, same
 // context and time), the seq delta, context and time; then the kind's fields, where edge_generated
 // and node_cost_improved leave out what equals the chunk's previous edge (their encoders are inline
 // in record_writer.hpp, for the writer's record()), and every other kind's fields are laid out as
@@ -60,10 +61,11 @@ void encode(RecordWriter& w, const NodeExpanded& p) {
   w.f64(p.h);
 }
 std::size_t bound(const NodeCostImproved& p) { return trace_detail::costImprovedBound(p) - kRecordHeaderBound; }
-constexpr std::size_t bound(const GoalReached&) { return 5 + 8; }
+constexpr std::size_t bound(const GoalReached&) { return 5 + 8 + 1; }
 void encode(RecordWriter& w, const GoalReached& p) {
   w.node(p.node);
   w.f64(p.g);
+  w.u8(static_cast<std::uint8_t>(p.outcome));
 }
 constexpr std::size_t bound(const DivergenceFound&) { return 5 + 5 + 5; }
 void encode(RecordWriter& w, const DivergenceFound& p) {
@@ -182,7 +184,8 @@ void putTime(RecordWriter& w, double t, std::uint64_t bits, TraceRecordState& st
 }
 
 Result<void> decodeRecordsV2(ByteReader& r, std::uint64_t firstSeq, std::uint32_t count, const std::string& where,
-                             std::vector<Event>& events) {
+                             std::vector<Event>& events, std::uint32_t version) {
+  const bool v3 = version >= 3;
   TraceRecordState s = traceChunkStart(firstSeq);
   double time = 0.0;
   for (std::uint32_t i = 0; i < count; ++i) {
@@ -192,7 +195,8 @@ Result<void> decodeRecordsV2(ByteReader& r, std::uint64_t firstSeq, std::uint32_
     Event e;
     if (r.ok() && kind >= kEventKindCount) r.fail("unknown event kind " + std::to_string(kind));
     const std::uint8_t flags = tag & 0xE0;
-    const std::uint8_t allowed = kind == 3 ? (kEdgeFrom | kEdgeCost | kEdgeMask) : kind == 4 ? (kCostEdge | kCostOpen) : 0;
+    const std::uint8_t costFlags = v3 ? (kCostEdge | kCostOpen | kCostPrimitive) : (kCostEdge | kCostOpen);
+    const std::uint8_t allowed = kind == 3 ? (kEdgeFrom | kEdgeCost | kEdgeMask) : kind == 4 ? costFlags : 0;
     if (r.ok() && (flags & ~allowed) != 0) r.fail("tag flags " + std::to_string(flags >> 5) + " not defined for kind " + std::to_string(kind));
     if (tag & kNext) {
       e.seq = s.prevSeq + 1;
@@ -225,6 +229,7 @@ Result<void> decodeRecordsV2(ByteReader& r, std::uint64_t firstSeq, std::uint32_
       s.edgeY = p.toState.y;
       s.edgeMask = p.validityMask;
       s.edgeCost = std::bit_cast<std::uint64_t>(p.cost);
+      s.edgePrimitive = p.primitive;
       e.payload = p;
     } else if (r.ok() && kind == 4) {
       NodeCostImproved p;
@@ -235,12 +240,25 @@ Result<void> decodeRecordsV2(ByteReader& r, std::uint64_t firstSeq, std::uint32_
         p.node = r.node("node");
         p.parent = r.node("parent");
       }
+      if (v3) {
+        const std::uint32_t prim = (flags & kCostPrimitive) ? s.edgePrimitive : r.varint32("primitive");
+        if (prim > 0xFFFF) r.fail("primitive does not fit 16 bits");
+        p.primitive = static_cast<std::uint16_t>(prim);
+      }
       p.g = r.f64();
       p.h = r.f64();
       p.inOpen = (flags & kCostOpen) != 0;
       p.perHypothesis.resize(r.count(8, "perHypothesis"));
       for (double& g : p.perHypothesis) g = r.f64();
       e.payload = std::move(p);
+    } else if (r.ok() && kind == 5 && v3) {
+      GoalReached p;
+      p.node = r.node("node");
+      p.g = r.f64();
+      const std::uint8_t o = r.u8();
+      if (r.ok() && o > kLastGoalOutcome) r.fail("outcome value " + std::to_string(o) + " is out of range");
+      p.outcome = static_cast<GoalOutcome>(o);
+      e.payload = p;
     } else if (r.ok()) {
       e.payload = decodeFields(kind, r);
       if (const auto* x = std::get_if<NodeExpanded>(&e.payload)) s.node = x->node;

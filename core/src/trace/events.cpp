@@ -25,4 +25,19 @@ std::string_view finishReasonName(FinishReason r) {
   return "?";
 }
 
+std::string_view goalOutcomeName(GoalOutcome o) {
+  switch (o) {
+    case GoalOutcome::Accepted: return "accepted";
+    case GoalOutcome::Evaluate: return "evaluate";
+  }
+  return "?";
+}
+
+std::optional<EventKind> parseEventKind(std::string_view name) {
+  for (std::size_t i = 0; i < kEventKindNames.size(); ++i) {
+    if (kEventKindNames[i] == name) return static_cast<EventKind>(i);
+  }
+  return std::nullopt;
+}
+
 }  // namespace hyposcope

@@ -1,4 +1,4 @@
-// The version 2 record encoder's shared parts (docs/trace_format.md, "Event record, version 2"):
+// The record encoder's shared parts (docs/trace_format.md, "Event record, version 3"):
 // the tag flags, the raw-pointer byte writer, the record header, and the edge_generated and
 // node_cost_improved records, inline so that the trace writer's record() encodes the kinds that
 // make ~97% of a search's events without a call. Used by event_codec_v2.cpp (every kind) and
@@ -25,6 +25,7 @@ constexpr std::uint8_t kEdgeWide = 0x10;  // heading and speed a byte each (else
 // node_cost_improved
 constexpr std::uint8_t kCostEdge = 0x20;  // node = the previous edge's to, parent = state.node
 constexpr std::uint8_t kCostOpen = 0x40;  // inOpen
+constexpr std::uint8_t kCostPrimitive = 0x80;  // version 3: primitive = the previous edge's (else stored)
 
 constexpr std::uint64_t zigzag64(std::int64_t v) {
   return (static_cast<std::uint64_t>(v) << 1) ^ static_cast<std::uint64_t>(v >> 63);
@@ -138,6 +139,7 @@ inline std::uint8_t* putEdge(std::uint8_t* out, const Event& event, const EdgeGe
   state.edgeY = p.toState.y;
   state.edgeMask = p.validityMask;
   state.edgeCost = cost;
+  state.edgePrimitive = p.primitive;
   return end;
 }
 
@@ -145,12 +147,17 @@ inline std::uint8_t* putEdge(std::uint8_t* out, const Event& event, const EdgeGe
 inline std::uint8_t* putCostImproved(std::uint8_t* out, const Event& event, const NodeCostImproved& p,
                               TraceRecordState& state) {
   const bool fromEdge = p.node == state.edgeTo && p.parent == state.node;
+  const bool samePrimitive = p.primitive == state.edgePrimitive;
   RecordWriter w(out);
-  putHeader(w, event, static_cast<std::uint8_t>(4 | (fromEdge ? kCostEdge : 0) | (p.inOpen ? kCostOpen : 0)), state);
+  putHeader(w, event,
+            static_cast<std::uint8_t>(4 | (fromEdge ? kCostEdge : 0) | (p.inOpen ? kCostOpen : 0) |
+                                      (samePrimitive ? kCostPrimitive : 0)),
+            state);
   if (!fromEdge) {
     w.node(p.node);
     w.node(p.parent);
   }
+  if (!samePrimitive) w.varint32(p.primitive);
   w.f64(p.g);
   w.f64(p.h);
   w.varint(p.perHypothesis.size());
@@ -159,7 +166,7 @@ inline std::uint8_t* putCostImproved(std::uint8_t* out, const Event& event, cons
 }
 
 inline std::size_t costImprovedBound(const NodeCostImproved& p) {
-  return 1 + 10 + 5 + 10 + 5 + 5 + 8 + 8 + 10 + 8 * p.perHypothesis.size();
+  return 1 + 10 + 5 + 10 + 5 + 5 + 3 + 8 + 8 + 10 + 8 * p.perHypothesis.size();
 }
 
 }  // namespace hyposcope::trace_detail

@@ -28,29 +28,32 @@ namespace {
 // than this for one event is refused (with a warning) rather than allocating without bound.
 constexpr std::size_t kMaxNodeJump = 1u << 20;
 
+}  // namespace
 
-class Builder {
+// The fold from events to tables. Its state outlives each call of extend(), so a growing trace
+// is replayed event by event exactly as a finished one is in one pass.
+class ReplayBuilder {
  public:
-  explicit Builder(ReplayData& d) : d_(d) {
+  explicit ReplayBuilder(ReplayData& d) : d_(d) {
     d_.contexts.emplace_back();
     d_.contexts[0].begin = 0;
     d_.slotOf[0] = 0;
     current_.emplace_back();
-    lastKept_.emplace_back();
     d_.byKind.assign(kEventKindCount, {});
   }
 
-  void run() {
+  // Applies the trace's events not applied yet.
+  void extend() {
     const auto& events = d_.trace->events();
     const std::uint64_t interval = std::max<std::uint64_t>(1, d_.options.keyframeInterval);
-    for (std::uint64_t i = 0; i < events.size(); ++i) {
+    if (d_.applied >= events.size()) return;
+    for (std::uint64_t i = d_.applied; i < events.size(); ++i) {
       const Event& e = events[i];
       d_.byKind[e.payload.index()].push_back(i);
       apply(i, e);
-      if ((i + 1) % interval == 0 && i + 1 < events.size()) {
-        d_.keyframes.push_back(Keyframe{i, d_.contexts[0].mutations.size(), current_[0]});
-      }
+      if ((i + 1) % interval == 0) d_.keyframes.push_back(Keyframe{i, d_.contexts[0].mutations.size(), current_[0]});
     }
+    d_.applied = events.size();
     if (!d_.iterations.empty()) {
       std::uint64_t last = events.empty() ? 0 : events.size() - 1;
       // The last main-search event of the final iteration.
@@ -77,7 +80,6 @@ class Builder {
     d_.contexts.push_back(std::move(c));
     d_.slotOf[id] = slot;
     current_.emplace_back();
-    lastKept_.emplace_back();
     return slot;
   }
 
@@ -140,11 +142,6 @@ class Builder {
     return &d_.contexts[slot].mutations[cur[n]];
   }
 
-  bool isCandidate(std::size_t slot, NodeId n) const {
-    const ContextData& c = d_.contexts[slot];
-    return n < c.flags.size() && (c.flags[n] & kFlagCandidate);
-  }
-
   void recordHypothesis(std::uint32_t h, std::uint64_t event) {
     if (h >= d_.hypothesisHistory.size()) return;
     d_.hypothesisHistory[h].push_back(HypothesisRecord{event, eval_[h]});
@@ -189,9 +186,7 @@ class Builder {
               m->expanded = true;
             },
             [&](const EdgeGenerated& x) {
-              if (x.to == kNoNode) return;
-              ensureNode(slot, x.to, i, &x.toState);
-              if (x.verdict == EdgeVerdict::Kept) lastKept_[slot] = {x.to, x.primitive};
+              if (x.to != kNoNode) ensureNode(slot, x.to, i, &x.toState);
             },
             [&](const NodeCostImproved& x) {
               NodeMutation* m = mutate(slot, x.node, i);
@@ -200,18 +195,17 @@ class Builder {
               m->h = x.h;
               m->parent = x.parent;
               m->status = x.inOpen ? ReplayStatus::Open : ReplayStatus::Incons;
-              if (lastKept_[slot].to == x.node) m->primitive = lastKept_[slot].primitive;
+              m->primitive = x.primitive;
             },
             [&](const GoalReached& x) {
               NodeMutation* m = mutate(slot, x.node, i);
               if (!m) return;
-              // Popped: closed. SH and VEH accept it, as do the multi-hypothesis modes for an
-              // evaluated candidate; an accepted goal goes straight back on OPEN (acceptSolution).
-              const bool multi = d_.mode == Mode::PEH || d_.mode == Mode::GEH || d_.mode == Mode::GEGRH;
-              m->status = (!multi || isCandidate(slot, x.node)) ? ReplayStatus::Open : ReplayStatus::Closed;
-              if (multi && !isCandidate(slot, x.node) && e.context == 0) {
+              // Popped: an accepted goal goes straight back on OPEN (acceptSolution); one sent to
+              // evaluation stays closed.
+              const bool accepted = x.outcome == GoalOutcome::Accepted;
+              m->status = accepted ? ReplayStatus::Open : ReplayStatus::Closed;
+              if (!accepted && e.context == 0) {
                 evaluating_ = true;
-                evalGoal_ = x.node;
                 evalTouched_.assign(d_.hypotheses, false);
               }
             },
@@ -336,20 +330,12 @@ class Builder {
 
   ReplayData& d_;
   std::vector<std::vector<std::uint32_t>> current_;  // per slot: latest mutation of each node
-  struct Kept {
-    NodeId to = kNoNode;
-    std::uint16_t primitive = 0;
-  };
-  std::vector<Kept> lastKept_;
   std::uint32_t iteration_ = 0;
   double eps_ = 1.0;
   bool evaluating_ = false;
-  NodeId evalGoal_ = kNoNode;
   std::vector<bool> evalTouched_;
   std::vector<HypothesisState> eval_;
 };
-
-}  // namespace
 
 // ---------------------------------------------------------------------------------------------
 // Replay
@@ -357,7 +343,14 @@ class Builder {
 Replay::Replay(const Trace& trace, ReplayOptions options) : data_(std::make_unique<ReplayData>()) {
   data_->trace = &trace;
   data_->options = options;
-  Builder(*data_).run();
+  builder_ = std::make_unique<ReplayBuilder>(*data_);
+  builder_->extend();
+}
+
+std::uint64_t Replay::extend() {
+  const std::uint64_t before = data_->applied;
+  builder_->extend();
+  return data_->applied - before;
 }
 
 Replay::~Replay() = default;
@@ -365,7 +358,7 @@ Replay::Replay(Replay&&) noexcept = default;
 Replay& Replay::operator=(Replay&&) noexcept = default;
 
 const Trace& Replay::trace() const { return *data_->trace; }
-std::uint64_t Replay::size() const { return data_->trace->size(); }
+std::uint64_t Replay::size() const { return data_->applied; }
 const std::vector<IterationSpan>& Replay::iterations() const { return data_->iterations; }
 std::size_t Replay::keyframeCount() const { return data_->keyframes.size(); }
 const std::vector<std::string>& Replay::warnings() const { return data_->warnings; }
@@ -382,7 +375,7 @@ std::size_t Replay::memoryBytes() const {
 }
 
 std::vector<ContextId> Replay::contextStackAt(std::uint64_t k) const {
-  const auto& events = data_->trace->events();
+  const auto events = data_->events();
   if (k >= events.size()) return {0};
   const Event& e = events[k];
   ContextId inner = e.context;
@@ -404,7 +397,7 @@ std::vector<ContextId> Replay::contextStackAt(std::uint64_t k) const {
 }
 
 Result<TraceState> Replay::stateAt(std::uint64_t k) const {
-  const auto& events = data_->trace->events();
+  const auto events = data_->events();
   if (events.empty()) return makeError(ErrorKind::Invalid, "the trace holds no events");
   if (k >= events.size()) {
     return makeError(ErrorKind::Invalid, "step " + std::to_string(k) + " is beyond the trace: its last event is " +

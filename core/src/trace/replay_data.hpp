@@ -3,6 +3,7 @@
 
 #include <cstdint>
 #include <limits>
+#include <span>
 #include <unordered_map>
 #include <vector>
 
@@ -66,6 +67,7 @@ inline ReplayStatus derivedStatus(const NodeMutation& m, std::uint32_t iteration
 struct ReplayData {
   const Trace* trace = nullptr;
   ReplayOptions options;
+  std::uint64_t applied = 0;  // events of the trace folded into the tables
   Mode mode = Mode::SH;
   std::uint32_t hypotheses = 1;
   double startEpsilon = 1.0;
@@ -77,6 +79,9 @@ struct ReplayData {
   std::vector<std::uint64_t> solutions;            // main-context SolutionImproved
   std::vector<std::vector<HypothesisRecord>> hypothesisHistory;  // per hypothesis
   std::vector<std::string> warnings;
+
+  // The events folded so far (the trace may already hold more).
+  [[nodiscard]] std::span<const Event> events() const { return {trace->events().data(), applied}; }
 
   [[nodiscard]] const ContextData* contextData(ContextId id) const {
     auto it = slotOf.find(id);

@@ -92,7 +92,7 @@ std::optional<std::uint64_t> Replay::previousOfKind(std::uint64_t from, std::siz
 }
 
 std::optional<std::uint64_t> Replay::nextTouchingNode(std::uint64_t from, NodeId node, ContextId c) const {
-  const auto& ev = data_->trace->events();
+  const auto& ev = data_->events();
   for (std::uint64_t i = from + 1; i < ev.size(); ++i) {
     if (touchesNode(ev[i], c, node)) return i;
   }
@@ -100,7 +100,7 @@ std::optional<std::uint64_t> Replay::nextTouchingNode(std::uint64_t from, NodeId
 }
 
 std::optional<std::uint64_t> Replay::previousTouchingNode(std::uint64_t from, NodeId node, ContextId c) const {
-  const auto& ev = data_->trace->events();
+  const auto& ev = data_->events();
   for (std::uint64_t i = std::min<std::uint64_t>(from, ev.size()); i-- > 0;) {
     if (touchesNode(ev[i], c, node)) return i;
   }
@@ -108,7 +108,7 @@ std::optional<std::uint64_t> Replay::previousTouchingNode(std::uint64_t from, No
 }
 
 std::optional<std::uint64_t> Replay::nextTouchingCell(std::uint64_t from, LatticeCell cell) const {
-  const auto& ev = data_->trace->events();
+  const auto& ev = data_->events();
   for (std::uint64_t i = from + 1; i < ev.size(); ++i) {
     if (touchesCell(*data_, ev[i], cell)) return i;
   }
@@ -116,7 +116,7 @@ std::optional<std::uint64_t> Replay::nextTouchingCell(std::uint64_t from, Lattic
 }
 
 std::optional<std::uint64_t> Replay::previousTouchingCell(std::uint64_t from, LatticeCell cell) const {
-  const auto& ev = data_->trace->events();
+  const auto& ev = data_->events();
   for (std::uint64_t i = std::min<std::uint64_t>(from, ev.size()); i-- > 0;) {
     if (touchesCell(*data_, ev[i], cell)) return i;
   }
@@ -124,7 +124,7 @@ std::optional<std::uint64_t> Replay::previousTouchingCell(std::uint64_t from, La
 }
 
 std::optional<std::uint64_t> Replay::stepOver(std::uint64_t k) const {
-  const auto& ev = data_->trace->events();
+  const auto& ev = data_->events();
   if (k >= ev.size()) return std::nullopt;
   if (const auto* s = std::get_if<RerouteStarted>(&ev[k].payload)) {
     const ContextData* c = data_->contextData(s->rerouteContext);
@@ -141,7 +141,7 @@ std::optional<std::uint64_t> Replay::stepOver(std::uint64_t k) const {
 }
 
 std::optional<std::uint64_t> Replay::stepOut(std::uint64_t k) const {
-  const auto& ev = data_->trace->events();
+  const auto& ev = data_->events();
   if (k >= ev.size()) return std::nullopt;
   const auto stack = contextStackAt(k);
   if (stack.size() < 2) return std::nullopt;  // in the main search: nothing to step out of

@@ -6,7 +6,7 @@
 
 namespace hyposcope {
 
-const Event& TraceState::event() const { return data_->trace->events()[step_]; }
+const Event& TraceState::event() const { return data_->events()[step_]; }
 Mode TraceState::mode() const { return data_->mode; }
 std::uint32_t TraceState::hypothesisCount() const { return data_->hypotheses; }
 
@@ -124,13 +124,13 @@ HypothesisState TraceState::hypothesisAt(std::uint32_t h, std::uint64_t event) c
 }
 
 const Event* TraceState::eventAt(std::uint64_t i) const {
-  const auto& ev = data_->trace->events();
+  const auto& ev = data_->events();
   return i < ev.size() ? &ev[i] : nullptr;
 }
 
 const SolutionImproved* TraceState::bestSolution() const {
   if (!bestSolution_) return nullptr;
-  return std::get_if<SolutionImproved>(&data_->trace->events()[*bestSolution_].payload);
+  return std::get_if<SolutionImproved>(&data_->events()[*bestSolution_].payload);
 }
 
 }  // namespace hyposcope

@@ -1,7 +1,7 @@
 // Trace: the in-memory model and the summaries computed once when it is built.
 #include "hyposcope/trace/trace.hpp"
 
-#include <map>
+#include "trace/trace_upgrade.hpp"
 
 namespace hyposcope {
 
@@ -9,13 +9,23 @@ Trace Trace::fromEvents(nlohmann::json metadata, std::vector<Event> events) {
   Trace t;
   t.metadata_ = std::move(metadata);
   t.events_ = std::move(events);
-  t.index();
+  t.index(0);
   return t;
+}
+
+void Trace::append(std::span<const Event> events) {
+  const std::size_t from = events_.size();
+  events_.insert(events_.end(), events.begin(), events.end());
+  index(from);
 }
 
 Result<Trace> Trace::fromFile(const TraceFile& file) {
   auto events = file.readAll();
   if (!events) return events.error();
+  if (file.formatVersion() < 3) {
+    trace_detail::TraceUpgrader upgrade;
+    for (Event& e : *events) upgrade.apply(e);
+  }
   Trace t = fromEvents(file.metadata(), std::move(*events));
   t.origin_.source = file.name();
   t.origin_.formatVersion = file.formatVersion();
@@ -32,17 +42,15 @@ Result<Trace> Trace::load(const std::filesystem::path& path) {
   return fromFile(*file);
 }
 
-void Trace::index() {
-  kindCounts_.fill(0);
-  contexts_.clear();
-  finalSolution_.reset();
-  finished_.reset();
-  std::map<ContextId, std::size_t> slot;  // context id -> index in contexts_
-  contexts_.push_back(TraceContext{});
+// Summaries of events [from, size()), added to those of the events before.
+void Trace::index(std::size_t from) {
+  if (contexts_.empty()) {
+    contexts_.push_back(TraceContext{});
+    slot_[0] = 0;
+  }
   contexts_[0].end = events_.size();
-  slot[0] = 0;
   auto contextFor = [&](ContextId id, std::size_t i) -> TraceContext& {
-    auto [it, inserted] = slot.try_emplace(id, contexts_.size());
+    auto [it, inserted] = slot_.try_emplace(id, contexts_.size());
     if (inserted) {
       TraceContext c;
       c.id = id;
@@ -53,7 +61,7 @@ void Trace::index() {
     }
     return contexts_[it->second];
   };
-  for (std::size_t i = 0; i < events_.size(); ++i) {
+  for (std::size_t i = from; i < events_.size(); ++i) {
     const Event& e = events_[i];
     ++kindCounts_[e.payload.index()];
     TraceContext& own = contextFor(e.context, i);

@@ -47,10 +47,13 @@ json payloadJson(const EventPayload& payload) {
                     {"verdict", edgeVerdictName(p.verdict)}, {"cost", num(p.cost)}};
           },
           [](const NodeCostImproved& p) -> json {
-            return {{"node", nodeJson(p.node)}, {"parent", nodeJson(p.parent)}, {"g", num(p.g)}, {"h", num(p.h)},
-                    {"inOpen", p.inOpen}, {"perHypothesis", costs(p.perHypothesis)}};
+            return {{"node", nodeJson(p.node)},   {"parent", nodeJson(p.parent)}, {"primitive", p.primitive},
+                    {"g", num(p.g)},             {"h", num(p.h)},                {"inOpen", p.inOpen},
+                    {"perHypothesis", costs(p.perHypothesis)}};
           },
-          [](const GoalReached& p) -> json { return {{"node", nodeJson(p.node)}, {"g", num(p.g)}}; },
+          [](const GoalReached& p) -> json {
+            return {{"node", nodeJson(p.node)}, {"g", num(p.g)}, {"outcome", goalOutcomeName(p.outcome)}};
+          },
           [](const DivergenceFound& p) -> json {
             return {{"goalNode", nodeJson(p.goalNode)}, {"hypothesis", p.hypothesis},
                     {"divergenceNode", nodeJson(p.divergenceNode)}};
@@ -202,6 +205,7 @@ class Fields {
 constexpr std::array kModes{Mode::SH, Mode::VEH, Mode::PEH, Mode::GEH, Mode::GEGRH};
 constexpr std::array kVerdicts{EdgeVerdict::Kept,          EdgeVerdict::NotImproving, EdgeVerdict::InvalidInMode,
                                EdgeVerdict::Kinodynamic,   EdgeVerdict::OutsideMap,   EdgeVerdict::TargetInvalid};
+constexpr std::array kOutcomes{GoalOutcome::Accepted, GoalOutcome::Evaluate};
 constexpr std::array kReasons{FinishReason::Optimal, FinishReason::TimeLimit, FinishReason::Exhausted,
                               FinishReason::Cancelled, FinishReason::Invalid};
 
@@ -234,6 +238,7 @@ void fromJson(Fields& f, EdgeGenerated& p) {
 void fromJson(Fields& f, NodeCostImproved& p) {
   p.node = f.node("node");
   p.parent = f.node("parent");
+  p.primitive = f.integer<std::uint16_t>("primitive");
   p.g = f.f64("g");
   p.h = f.f64("h");
   p.inOpen = f.boolean("inOpen");
@@ -247,6 +252,7 @@ void fromJson(Fields& f, NodeCostImproved& p) {
 void fromJson(Fields& f, GoalReached& p) {
   p.node = f.node("node");
   p.g = f.f64("g");
+  p.outcome = f.name("outcome", kOutcomes, &goalOutcomeName);
 }
 void fromJson(Fields& f, DivergenceFound& p) {
   p.goalNode = f.node("goalNode");

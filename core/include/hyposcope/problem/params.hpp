@@ -39,6 +39,8 @@ std::string_view unknownPolicyName(UnknownPolicy p);
 enum class Mode { SH, VEH, PEH, GEH, GEGRH };
 inline constexpr Mode kAllModes[] = {Mode::SH, Mode::VEH, Mode::PEH, Mode::GEH, Mode::GEGRH};
 std::string_view modeName(Mode m);  // "sh", "veh", ...
+// PEH, GEH and GEGRH: edges valid in any map, costs kept per hypothesis, goals evaluated.
+[[nodiscard]] constexpr bool isMultiHypothesis(Mode m) { return m == Mode::PEH || m == Mode::GEH || m == Mode::GEGRH; }
 [[nodiscard]] Result<Mode> parseMode(std::string_view name);
 
 struct PlannerParams {

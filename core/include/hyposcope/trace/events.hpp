@@ -5,6 +5,8 @@
 
 #include <array>
 #include <cstdint>
+#include <optional>
+#include <type_traits>
 #include <string_view>
 #include <variant>
 #include <vector>
@@ -17,9 +19,10 @@ namespace hyposcope {
 using NodeId = std::uint32_t;     // index of a node within its search context
 using ContextId = std::uint32_t;  // 0 = main search; each reroute sub-search gets a new id
 inline constexpr NodeId kNoNode = 0xFFFFFFFFu;
-// Version 2 (record tags with flags, edge records relative to the previous edge) is written;
-// version 1 is still read (docs/trace_format.md, "Versioning").
-inline constexpr std::uint32_t kTraceFormatVersion = 2;
+// Version 3 (goal_reached says what became of the goal, node_cost_improved carries its
+// primitive) is written; versions 1 and 2 are still read and upgraded on load
+// (docs/trace_format.md, "Versioning").
+inline constexpr std::uint32_t kTraceFormatVersion = 3;
 inline constexpr std::uint32_t kTraceOldestReadVersion = 1;
 
 // Why an edge was kept or dropped when it was generated.
@@ -71,14 +74,23 @@ struct EdgeGenerated {
 struct NodeCostImproved {
   NodeId node = 0;
   NodeId parent = kNoNode;
+  std::uint16_t primitive = 0;  // the control-set primitive of the edge parent -> node
   double g = 0.0;
   double h = 0.0;
   bool inOpen = true;  // false: the node was closed and went to INCONS
   std::vector<double> perHypothesis;  // multi-hypothesis modes: g in each hypothesis; empty otherwise
 };
+// What the search did with a goal node it popped.
+enum class GoalOutcome : std::uint8_t {
+  Accepted,  // a solution for the current epsilon (SH, VEH, or an evaluated candidate): back on OPEN
+  Evaluate,  // an unevaluated goal of PEH/GEH/GEGRH: closed, and its goal edge is evaluated next
+};
+std::string_view goalOutcomeName(GoalOutcome o);
+
 struct GoalReached {
   NodeId node = 0;
   double g = 0.0;
+  GoalOutcome outcome = GoalOutcome::Accepted;
 };
 struct DivergenceFound {
   NodeId goalNode = 0;
@@ -138,6 +150,33 @@ using EventPayload = std::variant<SearchStarted, IterationStarted, NodeExpanded,
                                   SolutionImproved, SearchFinished>;
 inline constexpr std::size_t kEventKindCount = std::variant_size_v<EventPayload>;
 
+// The kind of an event: its alternative's index in EventPayload, as a type (navigation, filters).
+enum class EventKind : std::uint8_t {
+  SearchStarted, IterationStarted, NodeExpanded, EdgeGenerated, NodeCostImproved, GoalReached,
+  DivergenceFound, RerouteStarted, RerouteFinished, GoalEdgeCostUpdated, GraphRevised,
+  SolutionImproved, SearchFinished,
+};
+[[nodiscard]] constexpr EventKind eventKind(const EventPayload& p) { return static_cast<EventKind>(p.index()); }
+[[nodiscard]] constexpr std::size_t kindIndex(EventKind k) { return static_cast<std::size_t>(k); }
+namespace detail {
+template <EventKind K, class T>
+constexpr bool kindIs = std::is_same_v<std::variant_alternative_t<kindIndex(K), EventPayload>, T>;
+}
+static_assert(kEventKindCount == 13 && detail::kindIs<EventKind::SearchStarted, SearchStarted> &&
+              detail::kindIs<EventKind::IterationStarted, IterationStarted> &&
+              detail::kindIs<EventKind::NodeExpanded, NodeExpanded> &&
+              detail::kindIs<EventKind::EdgeGenerated, EdgeGenerated> &&
+              detail::kindIs<EventKind::NodeCostImproved, NodeCostImproved> &&
+              detail::kindIs<EventKind::GoalReached, GoalReached> &&
+              detail::kindIs<EventKind::DivergenceFound, DivergenceFound> &&
+              detail::kindIs<EventKind::RerouteStarted, RerouteStarted> &&
+              detail::kindIs<EventKind::RerouteFinished, RerouteFinished> &&
+              detail::kindIs<EventKind::GoalEdgeCostUpdated, GoalEdgeCostUpdated> &&
+              detail::kindIs<EventKind::GraphRevised, GraphRevised> &&
+              detail::kindIs<EventKind::SolutionImproved, SolutionImproved> &&
+              detail::kindIs<EventKind::SearchFinished, SearchFinished>,
+              "EventKind must list EventPayload's alternatives in order");
+
 // Stable names, one per alternative in variant order (used by files, JSON and the CLI).
 inline constexpr std::array<std::string_view, kEventKindCount> kEventKindNames{
     "search_started",  "iteration_started", "node_expanded",   "edge_generated", "node_cost_improved",
@@ -154,5 +193,8 @@ struct Event {
 [[nodiscard]] inline std::string_view eventKindName(const EventPayload& p) {
   return kEventKindNames[p.index()];
 }
+[[nodiscard]] inline std::string_view eventKindName(EventKind k) { return kEventKindNames[kindIndex(k)]; }
+// The kind named `name` (kEventKindNames), or nullopt.
+[[nodiscard]] std::optional<EventKind> parseEventKind(std::string_view name);
 
 }  // namespace hyposcope

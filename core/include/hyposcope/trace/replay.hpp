@@ -70,6 +70,7 @@ struct HypothesisState {
 };
 
 class Replay;
+class ReplayBuilder;
 struct ReplayData;
 
 // The search state after event `step` (that event applied). Cheap to copy only by moving.
@@ -153,7 +154,10 @@ class Replay {
   Replay& operator=(const Replay&) = delete;
 
   [[nodiscard]] const Trace& trace() const;
-  [[nodiscard]] std::uint64_t size() const;  // number of events
+  [[nodiscard]] std::uint64_t size() const;  // events replayed (the trace may hold more until extend())
+  // Folds the events the trace gained since the last call (a live trace grows by Trace::append);
+  // returns how many. States made earlier stay valid and keep answering for their own step.
+  std::uint64_t extend();
 
   // The state after event k. Errors (typed, naming k) for an empty trace or k beyond the last event.
   [[nodiscard]] Result<TraceState> stateAt(std::uint64_t k) const;
@@ -184,6 +188,7 @@ class Replay {
 
  private:
   std::unique_ptr<ReplayData> data_;
+  std::unique_ptr<ReplayBuilder> builder_;
 };
 
 // What two traces of the same problem did differently (e.g. SH against GEGRH).

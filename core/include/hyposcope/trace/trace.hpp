@@ -8,7 +8,9 @@
 #include <array>
 #include <cstdint>
 #include <filesystem>
+#include <map>
 #include <optional>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -53,6 +55,11 @@ class Trace {
   [[nodiscard]] static Result<Trace> fromFile(const TraceFile& file);
   [[nodiscard]] static Result<Trace> load(const std::filesystem::path& path);
 
+  // A live trace grows: events are appended in sequence order and the summaries follow them.
+  // Not thread-safe: whoever appends owns the Trace (DebugSession does it on its own thread).
+  void append(std::span<const Event> events);
+  [[nodiscard]] TraceOrigin& origin() { return origin_; }
+
   [[nodiscard]] const nlohmann::json& metadata() const { return metadata_; }
   [[nodiscard]] const std::vector<Event>& events() const { return events_; }
   [[nodiscard]] std::size_t size() const { return events_.size(); }
@@ -73,7 +80,7 @@ class Trace {
   [[nodiscard]] std::optional<FinishReason> finishReason() const;
 
  private:
-  void index();
+  void index(std::size_t from);
 
   nlohmann::json metadata_ = nlohmann::json::object();
   std::vector<Event> events_;
@@ -82,6 +89,7 @@ class Trace {
   std::vector<TraceContext> contexts_;
   std::optional<std::size_t> finalSolution_;
   std::optional<std::size_t> finished_;
+  std::map<ContextId, std::size_t> slot_;  // context id -> index in contexts_
 };
 
 }  // namespace hyposcope

@@ -41,6 +41,7 @@ struct TraceRecordState {
   std::int32_t edgeY = 0;
   std::uint32_t edgeMask = 0;
   std::uint64_t edgeCost = 0;
+  std::uint16_t edgePrimitive = 0;  // version 3: the last edge_generated's primitive
 };
 
 // The state a chunk whose first record has seq `firstSeq` starts from.
@@ -64,8 +65,9 @@ inline constexpr std::size_t kTraceEdgeRecordBound = 1 + 10 + 5 + 10 + 1 + 5 + 5
 // bytes of room, and returns the end of the record.
 [[nodiscard]] std::uint8_t* encodeTraceEventTo(const Event& event, TraceRecordState& state, std::uint8_t* out);
 
-// Decodes exactly `count` records of format `version` (1 or 2) that must fill `bytes` exactly
-// (version 2: up to zero padding at the end).
+// Decodes exactly `count` records of format `version` (1, 2 or 3) that must fill `bytes` exactly
+// (versions 2 and 3: up to zero padding at the end). Records of versions 1 and 2 lack fields that
+// version 3 has; they decode with defaults, which TraceUpgrader (trace_upgrade.hpp) fills in.
 // On failure returns ErrorKind::Corrupt whose message names `where` (e.g. "chunk at offset 1234")
 // and the offset of the bad record inside the payload. Never reads outside `bytes`; allocations are bounded by
 // bytes.size().
