@@ -103,7 +103,7 @@ int runPlan(const Argv& argv) {
 
   std::unique_ptr<TraceSink> sink;
   if (auto traceFile = args.get("trace")) {
-    auto s = openTraceOutput(*traceFile, p, args.positional()[0]);
+    auto s = openTraceOutput(*traceFile, p);
     if (!s.ok()) {
       std::cerr << "hyposcope plan: " << s.error().message << "\n";
       return 1;

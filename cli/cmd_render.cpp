@@ -7,14 +7,12 @@
 
 #include "args.hpp"
 #include "commands.hpp"
-#include "hyposcope/search/planner.hpp"
-#include "hyposcope/world/png_codec.hpp"
 #include "hyposcope/render/offscreen.hpp"
-#include "hyposcope/trace/replay.hpp"
+#include "hyposcope/scene/figure.hpp"
 #include "hyposcope/scene/svg_writer.hpp"
-#include "hyposcope/trace/trace.hpp"
-#include "hyposcope/trace/trace_metadata.hpp"
 #include "hyposcope/scene/trace_scene.hpp"
+#include "hyposcope/session/debug_session.hpp"
+#include "hyposcope/world/png_codec.hpp"
 
 namespace hyposcope::cli {
 namespace {
@@ -131,6 +129,11 @@ Argv withShortOut(const Argv& argv) {
   return a;
 }
 
+void printRun(Mode, const SolveResult& r) {
+  std::cerr << "  " << solveStatusName(r.status) << ", path " << r.pathDuration << " s, planning "
+            << r.stats.planningTime << " s, " << r.stats.expansions << " expansions\n";
+}
+
 Result<Palette> paletteNamed(const std::optional<std::string>& name) {
   if (!name || *name == "paper") return Palette::paper();
   if (*name == "colorblind") return Palette::colorBlindSafe();
@@ -181,46 +184,34 @@ int runRender(const Argv& argv) {
     }
   }
 
-  auto trace = Trace::load(a.positional()[0]);
-  if (!trace) {
-    std::cerr << "hyposcope render: " << trace.error().describe() << "\n";
+  SessionFileOptions open;
+  if (auto p = a.get("problem")) open.problem = *p;
+  auto session = DebugSession::openFile(a.positional()[0], open);
+  if (!session) {
+    std::cerr << "hyposcope render: " << session.error().describe() << "\n";
     return 1;
   }
-  if (trace->size() == 0) {
+  if (session->size() == 0) {
     std::cerr << "hyposcope render: " << a.positional()[0] << " holds no events\n";
     return 1;
   }
-  const std::uint64_t k = step ? static_cast<std::uint64_t>(*step) : trace->size() - 1;
-  std::optional<std::filesystem::path> problemFile;
-  if (auto p = a.get("problem")) problemFile = *p;
-  auto problem = problemForTrace(*trace, problemFile);
-  if (!problem) {
-    std::cerr << "hyposcope render: " << problem.error().message << "\n";
-    return 1;
-  }
-  Replay replay(*trace);
-  auto state = replay.stateAt(k);
-  if (!state) {
-    std::cerr << "hyposcope render: " << state.error().message << "\n";
+  if (const Error* e = session->problemError()) {
+    std::cerr << "hyposcope render: " << e->message << "\n";
     return 1;
   }
   if (auto p = a.get("panels")) {
-    auto panels = parsePanels(*p, state->hypothesisCount());
+    auto panels = parsePanels(*p, session->hypothesisCount());
     if (!panels) return usageError("render", "--panels: " + panels.error().message);
     view.panels = *panels;
   }
-  auto source = SceneSource::fromProblem(*problem);
-  if (!source) {
-    std::cerr << "hyposcope render: " << source.error().message << "\n";
-    return 1;
-  }
-  auto scene = buildScene(*state, *source, view);
+  const std::uint64_t k = step ? static_cast<std::uint64_t>(*step) : session->size() - 1;
+  auto scene = session->scene(k, view);
   if (!scene) {
     std::cerr << "hyposcope render: " << scene.error().message << "\n";
     return 1;
   }
-  const auto wh = size ? *size : suggestedImageSize(*scene, scene->panels.size() == 1 ? 1024 : 800);
-  return writeScene("render", *scene, wh.first, wh.second, *out);
+  const auto wh = size ? *size : suggestedImageSize(**scene, (*scene)->panels.size() == 1 ? 1024 : 800);
+  return writeScene("render", **scene, wh.first, wh.second, *out);
 }
 
 int runFigure(const Argv& argv) {
@@ -271,110 +262,38 @@ int runFigure(const Argv& argv) {
     if (!(*limit > 0)) return usageError("figure", "--time-limit must be > 0");
     problem->planner.timeLimit = *limit;
   }
-  auto source = SceneSource::fromProblem(*problem);
-  if (!source) {
-    std::cerr << "hyposcope figure: " << source.error().message << "\n";
-    return 1;
-  }
-
-  struct Planned {
-    Mode mode;
-    SolveResult result;
-    std::vector<Event> events;
-  };
-  std::vector<Planned> planned;
-  for (Mode m : modes) {
-    RecordingSink sink;
-    Problem p = *problem;
-    p.planner.mode = m;
-    std::cerr << "planning " << modeName(m) << "...\n";
-    const bool keep = kind == "search" && m == modes.back();
-    SolveResult r = makePlanner(m)->solve(p, StopCondition::after(p.planner.timeLimit), keep ? &sink : nullptr);
-    std::cerr << "  " << solveStatusName(r.status) << ", path " << r.pathDuration << " s, planning "
-              << r.stats.planningTime << " s, " << r.stats.expansions << " expansions\n";
-    planned.push_back({m, std::move(r), keep ? sink.take() : std::vector<Event>{}});
-  }
-
   Scene scene;
   if (kind == "search") {
+    // The search-space figure: the last mode's final search tree over primary | secondary.
     Problem p = *problem;
     p.planner.mode = modes.back();
-    Trace trace = Trace::fromEvents(traceMetadata(p), std::move(planned.back().events));
-    Replay replay(trace);
-    auto state = replay.stateAt(trace.size() - 1);
-    if (!state) {
-      std::cerr << "hyposcope figure: " << state.error().message << "\n";
+    std::cerr << "planning " << modeName(p.planner.mode) << "...\n";
+    auto session = DebugSession::plan(p);
+    if (!session) {
+      std::cerr << "hyposcope figure: " << session.error().message << "\n";
       return 1;
     }
+    session->wait();
+    if (const auto& r = session->status().result) printRun(p.planner.mode, *r);
     TraceViewOptions view;
     view.palette = *palette;
     if (problem->world.size() >= 2) view.panels = {{{0}, "primary hypothesis"}, {{1}, "secondary hypothesis"}};
-    auto built = buildScene(*state, *source, view);
+    auto built = session->size() > 0 ? session->scene(session->size() - 1, view)
+                                     : Result<const Scene*>(makeError(ErrorKind::Invalid, "the plan made no events"));
     if (!built) {
       std::cerr << "hyposcope figure: " << built.error().message << "\n";
       return 1;
     }
-    scene = std::move(*built);
+    scene = **built;
   } else {
-    const Palette& pal = *palette;
-    auto colorOf = [&](Mode m) {
-      if (m == Mode::SH) return pal.singleHypothesis;
-      if (m == Mode::VEH) return Rgba{230, 159, 0, 255};
-      return pal.multiHypothesis;
-    };
-    // The region: every mode's trajectory, start and goal, with a margin (the maps reach far beyond).
-    Bounds2 region{problem->start.x, problem->start.y, problem->start.x, problem->start.y};
-    auto grow = [&](double x, double y) {
-      region = {std::min(region.minX, x), std::min(region.minY, y), std::max(region.maxX, x), std::max(region.maxY, y)};
-    };
-    grow(problem->goal.x, problem->goal.y);
-    for (const auto& pl : planned) {
-      for (const auto& q : pl.result.trajectory) grow(q.x, q.y);
-    }
-    const double pad = std::max(6.0, 0.15 * std::max(region.maxX - region.minX, region.maxY - region.minY));
-    region = {region.minX - pad, region.minY - pad, region.maxX + pad, region.maxY + pad};
-    for (std::size_t h = 0; h < problem->world.size() && h < 3; ++h) {
-      Panel panel;
-      panel.region = region;
-      panel.title = std::string(h == 0 ? "newest map (primary)" : h == 1 ? "previous map" : "map before that") +
-                    " - hypothesis " + std::to_string(h);
-      panel.layers.push_back({"maps", true, ImageLayer{source->map(h), ColorMap::grey(), 1.0f}});
-      for (std::size_t i = 0; i < planned.size(); ++i) {
-        const auto& pl = planned[i];
-        PolylineLayer line;
-        // Each later mode a little thinner, so paths that coincide stay visible side by side.
-        line.style = {colorOf(pl.mode), std::max(1.5f, 5.0f - 1.5f * static_cast<float>(i)), std::nullopt};
-        std::vector<Point2> pts;
-        for (const auto& q : pl.result.trajectory) pts.push_back({q.x, q.y});
-        if (pts.size() >= 2) line.addPolyline(pts);
-        panel.layers.push_back({std::string("path_") + std::string(modeName(pl.mode)), true, std::move(line)});
+    const auto runs = planModes(*problem, modes, [](Mode m, const SolveResult* r) {
+      if (r) {
+        printRun(m, *r);
+      } else {
+        std::cerr << "planning " << modeName(m) << "...\n";
       }
-      PolygonLayer sg;
-      const auto& pr = *problem;
-      Polygon goal;
-      for (int i = 0; i < 48; ++i) {
-        const double ang = 2 * M_PI * i / 48;
-        goal.points.push_back({pr.goal.x + pr.goal.positionTolerance * std::cos(ang),
-                               pr.goal.y + pr.goal.positionTolerance * std::sin(ang)});
-      }
-      goal.fill = pal.goal.withAlpha(60);
-      goal.stroke = pal.goal;
-      sg.polygons.push_back(goal);
-      panel.layers.push_back({"start_goal", true, sg});
-      PointLayer pts;
-      pts.markers.push_back({{pr.start.x, pr.start.y}, 4.0f, pal.start, MarkerShape::Circle});
-      panel.layers.push_back({"start_goal", true, pts});
-      scene.panels.push_back(std::move(panel));
-    }
-    for (const auto& pl : planned) {
-      std::ostringstream label;
-      label.precision(3);
-      label << modeName(pl.mode) << " (" << pl.result.pathDuration << " s)";
-      scene.legend.entries.push_back({colorOf(pl.mode), label.str(), LegendKind::Line});
-    }
-    scene.legend.entries.push_back({pal.start, "start", LegendKind::Marker});
-    scene.legend.entries.push_back({pal.goal, "goal", LegendKind::Patch});
-    scene.legend.corner = LegendCorner::Auto;  // the goal often sits where TopRight would be
+    });
+    scene = comparisonFigure(*problem, runs, *palette);
   }
   const auto wh = size ? *size : suggestedImageSize(scene, 700);
   return writeScene("figure", scene, wh.first, wh.second, *out);

@@ -13,6 +13,7 @@
 
 #include "args.hpp"
 #include "commands.hpp"
+#include "hyposcope/session/debug_session.hpp"
 #include "hyposcope/trace/replay.hpp"
 #include "hyposcope/trace/trace.hpp"
 #include "hyposcope/trace/trace_file.hpp"
@@ -221,7 +222,9 @@ int runBookmark(const Argv& argv) {
   if (used != step.size() || step.empty() || step[0] == '-') {
     return usageError("trace bookmark", "STEP must be an event index, got '" + step + "'");
   }
-  if (auto r = appendTraceBookmark(a.positional()[0], a.positional()[1], index); !r) return fail("bookmark", r.error());
+  auto session = DebugSession::openFile(a.positional()[0], {.findProblem = false});
+  if (!session) return fail("bookmark", session.error());
+  if (auto r = session->setBookmark(a.positional()[1], index); !r) return fail("bookmark", r.error());
   return 0;
 }
 
@@ -233,7 +236,7 @@ int runBookmarks(const Argv& argv) {
   }
   if (!a.ok()) return usageError("trace bookmarks", a.error());
   if (a.positional().size() != 1) return usageError("trace bookmarks", "expected one FILE");
-  auto file = TraceFile::open(a.positional()[0]);
+  auto file = TraceFile::open(a.positional()[0]);  // the index alone: no events read
   if (!file) return fail("bookmarks", file.error());
   for (const auto& b : file->bookmarks()) std::cout << b.eventIndex << "\t" << b.name << "\n";
   return 0;
@@ -260,30 +263,25 @@ int runState(const Argv& argv) {
   if (!a.ok()) return usageError("trace state", a.error());
   if (step && *step < 0) return usageError("trace state", "--step must be >= 0");
   if (open && *open < 0) return usageError("trace state", "--open must be >= 0");
-  auto trace = Trace::load(a.positional()[0]);
-  if (!trace) return fail("state", trace.error());
-  if (trace->origin().recovered) std::cerr << "hyposcope trace state: note: " << trace->origin().recoveryMessage << "\n";
-  if (trace->size() == 0) return fail("state", makeError(ErrorKind::Invalid, "the trace holds no events"));
+  auto session = DebugSession::openFile(a.positional()[0], {.findProblem = false});
+  if (!session) return fail("state", session.error());
+  const Trace& trace = session->trace();
+  if (trace.origin().recovered) std::cerr << "hyposcope trace state: note: " << trace.origin().recoveryMessage << "\n";
+  if (trace.size() == 0) return fail("state", makeError(ErrorKind::Invalid, "the trace holds no events"));
   std::uint64_t k = 0;
   if (step) {
     k = static_cast<std::uint64_t>(*step);
   } else if (a.has("last")) {
-    k = trace->size() - 1;
+    k = trace.size() - 1;
   } else {
     const std::string name = *a.get("bookmark");
-    bool found = false;
-    for (const auto& b : trace->origin().bookmarks) {
-      if (b.name == name) {
-        k = b.eventIndex;
-        found = true;
-      }
-    }
-    if (!found) return fail("state", makeError(ErrorKind::Invalid, "no bookmark named '" + name + "' in the trace"));
+    const auto at = session->bookmark(name);
+    if (!at) return fail("state", makeError(ErrorKind::Invalid, "no bookmark named '" + name + "' in the trace"));
+    k = *at;
   }
-  Replay replay(*trace);
-  auto state = replay.stateAt(k);
+  auto state = session->stateAt(k);
   if (!state) return fail("state", state.error());
-  for (const auto& w : replay.warnings()) std::cerr << "hyposcope trace state: warning: " << w << "\n";
+  for (const auto& w : session->replay().warnings()) std::cerr << "hyposcope trace state: warning: " << w << "\n";
   if (a.has("json")) {
     StateJsonOptions o;
     o.openLimit = open ? static_cast<std::size_t>(*open) : 50;
@@ -293,13 +291,13 @@ int runState(const Argv& argv) {
   }
   const std::size_t limit = open ? static_cast<std::size_t>(*open) : 10;
   const Event& e = state->event();
-  std::cout << "step:            " << k << " of " << trace->size() << " (" << eventKindName(e.payload) << ", context "
+  std::cout << "step:            " << k << " of " << trace.size() << " (" << eventKindName(e.payload) << ", context "
             << e.context << ", t " << num(e.time) << " s)\n"
             << "mode:            " << modeName(state->mode()) << ", " << state->hypothesisCount() << " hypotheses\n"
             << "iteration:       " << state->iteration() << ", epsilon " << num(state->epsilon()) << "\n"
             << "context stack:  ";
   for (ContextId c : state->contextStack()) {
-    const TraceContext* tc = trace->context(c);
+    const TraceContext* tc = trace.context(c);
     std::cout << " " << (c == 0 ? std::string("main") : "reroute " + std::to_string(c) +
                          (tc && tc->hypothesis ? " (h" + std::to_string(*tc->hypothesis) + ")" : std::string()));
   }

@@ -28,16 +28,8 @@ bool endsWith(const std::string& s, const std::string& suffix) {
 
 }  // namespace
 
-Result<std::unique_ptr<TraceSink>> openTraceOutput(const std::string& file, const Problem& problem,
-                                                   const std::string& problemFile) {
-  nlohmann::json metadata = traceMetadata(problem);
-  if (!problemFile.empty()) {
-    // Where the problem (and through it the maps) can be found again: `hyposcope render` loads
-    // it from here and checks every map against the content hash beside it.
-    std::error_code ec;
-    const auto absolute = std::filesystem::absolute(problemFile, ec);
-    metadata["problem"]["file"] = ec ? problemFile : absolute.lexically_normal().string();
-  }
+Result<std::unique_ptr<TraceSink>> openTraceOutput(const std::string& file, const Problem& problem) {
+  const nlohmann::json metadata = traceMetadata(problem);  // names problem.sourceFile
   if (endsWith(file, ".jsonl")) {
     std::ofstream out(file, std::ios::binary | std::ios::trunc);
     if (!out) return makeError(ErrorKind::Io, file + ": cannot open for writing");

@@ -10,7 +10,7 @@
 namespace hyposcope::cli {
 
 // FILE ending in .jsonl: one JSON object per event; anything else: a binary trace file.
-[[nodiscard]] Result<std::unique_ptr<TraceSink>> openTraceOutput(const std::string& file, const Problem& problem,
-                                                                 const std::string& problemFile = {});
+// The metadata names the problem's file (Problem::sourceFile), so the trace finds it again.
+[[nodiscard]] Result<std::unique_ptr<TraceSink>> openTraceOutput(const std::string& file, const Problem& problem);
 
 }  // namespace hyposcope::cli

@@ -327,10 +327,12 @@ TEST(Scene, AutoLegendAvoidsTheLinesAndMarkers) {
   // A path along the top edge moves it to the bottom right (bottom left holds the scale bar).
   s.panels[0].layers.push_back({"solution", true, line({0.0, 9.5}, {10.0, 9.5}, 100)});
   EXPECT_EQ(corner(s), "bottom-right");
-  // The search tree does not count: it fills the map wherever the legend goes.
+  // A search tree (its role, not its name) does not count: it fills the map wherever the legend goes.
   Scene tree = s;
-  tree.panels[0].layers.push_back({"expansions", true, line({0.0, 0.5}, {10.0, 0.5}, 100)});
+  tree.panels[0].layers.push_back({"expansions", true, line({0.0, 0.5}, {10.0, 0.5}, 100), LayerRole::Tree});
   EXPECT_EQ(corner(tree), "bottom-right");
+  tree.panels[0].layers.back().role = LayerRole::Content;
+  EXPECT_NE(corner(tree), "bottom-right") << "the same line as content is avoided";
   // A dense path in the bottom right leaves the top left, which covers less of the top path;
   // without a scale bar the empty bottom left wins.
   s.panels[0].layers.push_back({"solution", true, line({8.0, 0.5}, {10.0, 0.5}, 200)});

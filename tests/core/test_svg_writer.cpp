@@ -243,7 +243,7 @@ TEST(SvgWriter, OutputIsWellFormedWithOneGroupPerLayer) {
   EXPECT_EQ(layerGroup(*root, "hidden_layer"), nullptr) << "invisible layers are not written";
   for (const Layer& l : scene.panels[0].layers) {
     if (!l.visible || std::holds_alternative<ImageLayer>(l.content) || std::holds_alternative<TextLayer>(l.content)) continue;
-    EXPECT_EQ(childCount(*layerGroup(*root, l.name), "path"), primitiveCount(l)) << l.name;
+    EXPECT_EQ(childCount(*layerGroup(*root, l.path), "path"), primitiveCount(l)) << l.path;
   }
   EXPECT_EQ(layerGroup(*root, "reroutes")->attrs.at("stroke-dasharray"), "5 3");
   EXPECT_EQ(layerGroup(*root, "solution")->attrs.at("stroke"), "#00aa00");

@@ -3,9 +3,13 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <map>
+
+#include "hyposcope/base/rng.hpp"
 
 #include "hyposcope/trace/trace_metadata.hpp"
 #include "hyposcope/scene/trace_scene.hpp"
+#include "hyposcope/session/trace_problem.hpp"
 #include "planner_fixtures.hpp"
 
 namespace hyposcope {
@@ -28,11 +32,20 @@ Planned plan(Mode mode, std::uint64_t seed, std::size_t hyps) {
   return {std::move(p), std::move(t)};
 }
 
-const Layer* layerIn(const Panel& p, const std::string& name) {
-  for (const auto& l : p.layers) {
-    if (l.name == name) return &l;
+// Every layer of one kind in a panel (a kind is split into blocks of nodes) merged into one.
+PolylineLayer linesOf(const Panel& p, const std::string& kind) {
+  PolylineLayer all;
+  for (const Layer* l : traceLayersOfKind(p, kind)) {
+    const auto& lines = std::get<PolylineLayer>(l->content);
+    for (std::size_t i = 0; i < lines.polylineCount(); ++i) all.addPolyline(lines.polyline(i));
   }
-  return nullptr;
+  return all;
+}
+
+std::size_t markersOf(const Panel& p, const std::string& kind) {
+  std::size_t n = 0;
+  for (const Layer* l : traceLayersOfKind(p, kind)) n += std::get<PointLayer>(l->content).markers.size();
+  return n;
 }
 
 TEST(TraceScene, LayerCountsEqualTheReplayedState) {
@@ -52,11 +65,11 @@ TEST(TraceScene, LayerCountsEqualTheReplayedState) {
     }
     const auto counts = s.statusCounts(0);
     for (const Panel& panel : scene->panels) {
-      const auto& exp = std::get<PolylineLayer>(layerIn(panel, "expansions")->content);
+      const PolylineLayer exp = linesOf(panel, "expansions");
       EXPECT_EQ(exp.polylineCount(), tree) << "step " << k;
-      EXPECT_EQ(std::get<PointLayer>(layerIn(panel, "open")->content).markers.size(), counts[1]);
-      EXPECT_EQ(std::get<PointLayer>(layerIn(panel, "revised")->content).markers.size(), counts[4]);
-      EXPECT_EQ(std::get<PointLayer>(layerIn(panel, "invalid")->content).markers.size(), counts[5]);
+      EXPECT_EQ(markersOf(panel, "open"), counts[1]);
+      EXPECT_EQ(markersOf(panel, "revised"), counts[4]);
+      EXPECT_EQ(markersOf(panel, "invalid"), counts[5]);
       // Every expanded edge lies on the map (the lattice never leaves it).
       const Bounds2 b = pl.problem.world.at(0).worldBounds();
       for (const Point2& q : exp.points()) {
@@ -104,8 +117,10 @@ TEST(TraceScene, OptionsChooseLayersAndPanels) {
   ASSERT_EQ(scene.panels.size(), 1u);
   std::size_t maps = 0;
   for (const auto& l : scene.panels[0].layers) {
-    EXPECT_TRUE(l.name == "maps" || l.name == "solution") << l.name;
-    maps += l.name == "maps";
+    const auto kind = traceLayerKindOf(l);
+    ASSERT_TRUE(kind.has_value()) << l.path;
+    EXPECT_TRUE(kTraceLayerKinds[*kind].name == "maps" || kTraceLayerKinds[*kind].name == "solution") << l.path;
+    maps += kTraceLayerKinds[*kind].name == "maps";
   }
   EXPECT_EQ(maps, 3u) << "one grey map and two tinted overlays";
   EXPECT_FALSE(scene.panels[0].scaleBar);
@@ -134,7 +149,7 @@ TEST(TraceScene, OptionsChooseLayersAndPanels) {
   const Bounds2 r = *shScene.panels[0].region;
   EXPECT_TRUE(r.contains(sh.problem.start.x, sh.problem.start.y));
   EXPECT_TRUE(r.contains(sh.problem.goal.x, sh.problem.goal.y));
-  for (const Point2& q : std::get<PolylineLayer>(shScene.panels[0].findLayer("expansions")->content).points()) {
+  for (const Point2& q : linesOf(shScene.panels[0], "expansions").points()) {
     ASSERT_TRUE(r.contains(q.x, q.y)) << q.x << ", " << q.y;
   }
   TraceViewOptions whole;
@@ -145,27 +160,138 @@ TEST(TraceScene, OptionsChooseLayersAndPanels) {
   EXPECT_NEAR(static_cast<double>(h), (1000 - 16) * 16.0 / 24.0 + 16 + 18, 3.0) << "24 m x 16 m maps";
 }
 
+bool sameContent(const Layer& a, const Layer& b) {
+  if (a.path != b.path || a.visible != b.visible || a.role != b.role || a.content.index() != b.content.index()) return false;
+  if (const auto* x = std::get_if<PolylineLayer>(&a.content)) {
+    const auto& y = std::get<PolylineLayer>(b.content);
+    if (x->polylineCount() != y.polylineCount() || x->points() != y.points()) return false;
+    for (std::size_t i = 0; i < x->polylineCount(); ++i) {
+      if (x->polyline(i).size() != y.polyline(i).size()) return false;
+    }
+    return x->style.color == y.style.color && x->style.widthPx == y.style.widthPx;
+  }
+  if (const auto* x = std::get_if<PointLayer>(&a.content)) {
+    const auto& y = std::get<PointLayer>(b.content);
+    if (x->markers.size() != y.markers.size()) return false;
+    for (std::size_t i = 0; i < x->markers.size(); ++i) {
+      if (!(x->markers[i].position == y.markers[i].position) || !(x->markers[i].color == y.markers[i].color)) return false;
+    }
+    return true;
+  }
+  if (const auto* x = std::get_if<PolygonLayer>(&a.content)) return x->polygons.size() == std::get<PolygonLayer>(b.content).polygons.size();
+  if (const auto* x = std::get_if<ImageLayer>(&a.content)) return x->map == std::get<ImageLayer>(b.content).map;
+  return true;
+}
+
+// Every incremental update equals the scene built from nothing at that step, whichever way the
+// steps go; stepping forward rebuilds a block or two and keeps the other layers' content ids.
+TEST(TraceScene, IncrementalUpdatesEqualAFreshBuild) {
+  // A search large enough for many blocks of nodes.
+  Planned pl;
+  pl.problem = readProblem(std::string(HYPOSCOPE_SOURCE_DIR) + "/datasets/demo/demo-d00_c05.json").value();
+  pl.problem.planner.mode = Mode::GEGRH;
+  RecordingSink sink;
+  (void)makePlanner(Mode::GEGRH)->solve(pl.problem, StopCondition::none(), &sink);
+  pl.trace = Trace::fromEvents(traceMetadata(pl.problem), sink.take());
+  Replay replay(pl.trace);
+  ASSERT_GT(replay.createdNodes(), 4 * kSceneBlockNodes);
+  auto source = std::make_shared<const SceneSource>(SceneSource::fromProblem(pl.problem).value());
+  TraceSceneBuilder builder(source);
+  const std::uint64_t n = pl.trace.size();
+  const std::uint64_t revision = replay.nextOfKind(0, kindIndex(EventKind::GraphRevised)).value_or(n / 2);
+  std::vector<std::uint64_t> steps;
+  for (std::uint64_t k = revision - 40; k < revision + 40 && k < n; ++k) steps.push_back(k);  // single steps
+  for (std::uint64_t k : {n - 1, n / 3, n / 3 + 1, n / 3 - 1, 5ul, n / 2, n - 2, 0ul}) steps.push_back(k);
+  Rng rng(3);
+  for (int i = 0; i < 30; ++i) steps.push_back(rng.below(n));
+  std::size_t singleSteps = 0, keptIds = 0;
+  std::map<std::string, std::uint64_t> previousIds;
+  std::optional<std::uint64_t> previous;
+  for (std::uint64_t k : steps) {
+    const TraceState s = replay.stateAt(k).value();
+    TraceViewOptions o;
+    o.hidden = k % 2 == 0 ? std::vector<std::string>{"open"} : std::vector<std::string>{};
+    const Scene* got = builder.update(s, o).value();
+    const Scene want = buildScene(s, *source, o).value();
+    ASSERT_EQ(got->panels.size(), want.panels.size()) << "step " << k;
+    for (std::size_t p = 0; p < want.panels.size(); ++p) {
+      ASSERT_EQ(got->panels[p].layers.size(), want.panels[p].layers.size()) << "step " << k << " panel " << p;
+      ASSERT_TRUE(got->panels[p].region.has_value());
+      EXPECT_EQ(got->panels[p].region->minX, want.panels[p].region->minX) << "step " << k;
+      EXPECT_EQ(got->panels[p].region->maxY, want.panels[p].region->maxY) << "step " << k;
+      for (std::size_t i = 0; i < want.panels[p].layers.size(); ++i) {
+        ASSERT_TRUE(sameContent(got->panels[p].layers[i], want.panels[p].layers[i]))
+            << "step " << k << " layer " << want.panels[p].layers[i].path;
+      }
+    }
+    EXPECT_EQ(got->legend.entries.size(), want.legend.entries.size()) << "step " << k;
+    const SceneUpdateStats& st = builder.stats();
+    if (previous && k == *previous + 1 && s.iteration() == replay.stateAt(*previous).value().iteration()) {
+      ++singleSteps;
+      EXPECT_LE(st.blocksBuilt, 3u) << "a step forward rebuilds the blocks it touched, step " << k;
+      std::size_t treeLayers = 0, kept = 0;
+      for (const Layer& l : got->panels[0].layers) {
+        const auto* line = std::get_if<PolylineLayer>(&l.content);
+        if (!line || traceLayerKindOf(l) != std::optional<std::size_t>(1)) continue;  // expansions blocks
+        ++treeLayers;
+        auto it = previousIds.find(l.path);
+        if (it != previousIds.end() && it->second == line->contentId()) ++kept;
+      }
+      EXPECT_GE(kept + st.blocksBuilt, treeLayers) << "every block not rebuilt keeps its content id, step " << k;
+      keptIds += kept;
+    }
+    previousIds.clear();
+    for (const Layer& l : got->panels[0].layers) {
+      if (const auto* line = std::get_if<PolylineLayer>(&l.content)) previousIds[l.path] = line->contentId();
+    }
+    previous = k;
+  }
+  EXPECT_GT(singleSteps, 50u);
+  EXPECT_GT(keptIds, singleSteps / 2);
+}
+
+// The trace's own metadata finds its problem: the file it names, else the problem it records;
+// every map is checked against its recorded hash, and what is missing is named.
 TEST(TraceScene, ProblemForTraceChecksTheMaps) {
   const std::string file = std::string(HYPOSCOPE_SOURCE_DIR) + "/datasets/demo/demo-d00_c02.json";
   Problem p = readProblem(file).value();
   nlohmann::json meta = traceMetadata(p);
-  Trace noFile = Trace::fromEvents(meta, {});
-  auto missing = problemForTrace(noFile);
+  ASSERT_EQ(meta["problem"]["file"], std::filesystem::absolute(file).lexically_normal().string());
+  auto byFile = problemForTrace(meta, "t.hpstrace");
+  ASSERT_TRUE(byFile.ok()) << byFile.error().message;
+  EXPECT_EQ(byFile->sourceFile, p.sourceFile);
+  // The file moved: the problem recorded in the trace, maps at their absolute paths.
+  meta["problem"]["file"] = "/nonexistent/problem.json";
+  auto byDocument = problemForTrace(meta, "t.hpstrace");
+  ASSERT_TRUE(byDocument.ok()) << byDocument.error().message;
+  EXPECT_EQ(byDocument->world.size(), p.world.size());
+  EXPECT_EQ(byDocument->start, p.start);
+  EXPECT_EQ(byDocument->goal, p.goal);
+  // Neither: the error names the trace, the missing file and the way out.
+  nlohmann::json bare = meta;
+  bare["problem"].erase("document");
+  auto missing = problemForTrace(bare, "t.hpstrace");
   ASSERT_FALSE(missing.ok());
-  EXPECT_NE(missing.error().message.find("--problem"), std::string::npos);
+  EXPECT_NE(missing.error().message.find("t.hpstrace"), std::string::npos) << missing.error().message;
+  EXPECT_NE(missing.error().message.find("/nonexistent/problem.json"), std::string::npos) << missing.error().message;
+  EXPECT_NE(missing.error().message.find("--problem"), std::string::npos) << missing.error().message;
+  // A recorded map that is gone is named.
+  nlohmann::json gone = meta;
+  gone["problem"]["document"]["maps"][1] = "/nonexistent/map.yaml";
+  auto noMap = problemForTrace(gone, "t.hpstrace");
+  ASSERT_FALSE(noMap.ok());
+  EXPECT_NE(noMap.error().message.find("/nonexistent/map.yaml"), std::string::npos) << noMap.error().message;
+  // A map whose content changed is refused, naming it.
   meta["problem"]["file"] = file;
-  auto ok = problemForTrace(Trace::fromEvents(meta, {}));
-  ASSERT_TRUE(ok.ok()) << ok.error().message;
-  EXPECT_EQ(ok->world.size(), p.world.size());
   meta["maps"][1]["hash"] = "fnv1a64:0000000000000000";
-  auto changed = problemForTrace(Trace::fromEvents(meta, {}));
+  auto changed = problemForTrace(meta, "t.hpstrace");
   ASSERT_FALSE(changed.ok());
   EXPECT_NE(changed.error().message.find(p.mapPaths[1]), std::string::npos) << changed.error().message;
   // An explicit problem file wins over the recorded one.
   meta["problem"]["file"] = "/nonexistent/problem.json";
   meta["maps"][1]["hash"] = costMapContentHashString(p.world.at(1));
-  EXPECT_FALSE(problemForTrace(Trace::fromEvents(meta, {})).ok());
-  EXPECT_TRUE(problemForTrace(Trace::fromEvents(meta, {}), std::filesystem::path(file)).ok());
+  EXPECT_TRUE(problemForTrace(meta, "t.hpstrace", std::filesystem::path(file)).ok());
+  EXPECT_FALSE(problemForTrace(meta, "t.hpstrace", std::filesystem::path("/nonexistent/other.json")).ok());
 }
 
 }  // namespace

@@ -13,6 +13,7 @@
 #include "hyposcope/world/png_codec.hpp"
 #include "hyposcope/trace/replay.hpp"
 #include "hyposcope/scene/trace_scene.hpp"
+#include "hyposcope/session/trace_problem.hpp"
 
 namespace hyposcope {
 namespace {
@@ -49,7 +50,7 @@ TEST_F(RenderCli, PngShowsTheSolutionGreenAlongItsPath) {
   auto t = Trace::load(trace()).value();
   Replay replay(t);
   auto s = replay.stateAt(t.size() - 1).value();
-  auto source = SceneSource::fromProblem(problemForTrace(t).value()).value();
+  auto source = SceneSource::fromProblem(problemForTrace(t.metadata(), trace()).value()).value();
   TraceViewOptions o;
   o.panels = parsePanels("primary", s.hypothesisCount()).value();
   const Scene scene = buildScene(s, source, o).value();
@@ -82,13 +83,13 @@ TEST_F(RenderCli, SvgAndFigureAndSizes) {
   std::ifstream f(out("s.svg"));
   const std::string svg((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
   EXPECT_NE(svg.find("viewBox=\"0 0 900 500\""), std::string::npos);
-  EXPECT_NE(svg.find("data-layer=\"expansions\""), std::string::npos);
+  EXPECT_NE(svg.find("data-layer=\"panel0/search/expansions/b0\""), std::string::npos);
   const CliRun fig = cli("figure " + problem_ + " --modes sh,gegrh --time-limit 5 -o " + out("fig.svg"));
   ASSERT_EQ(fig.code, 0) << fig.out;
   std::ifstream g(out("fig.svg"));
   const std::string figSvg((std::istreambuf_iterator<char>(g)), std::istreambuf_iterator<char>());
-  EXPECT_NE(figSvg.find("data-layer=\"path_sh\""), std::string::npos);
-  EXPECT_NE(figSvg.find("data-layer=\"path_gegrh\""), std::string::npos);
+  EXPECT_NE(figSvg.find("data-layer=\"paths/sh\""), std::string::npos);
+  EXPECT_NE(figSvg.find("data-layer=\"paths/gegrh\""), std::string::npos);
   EXPECT_EQ(cli("figure " + problem_ + " --kind search --modes gegrh --time-limit 5 -o " + out("search.png")).code, 0);
   EXPECT_TRUE(std::filesystem::file_size(out("search.png")) > 1000);
 }

@@ -300,6 +300,8 @@ Result<Problem> parseProblem(const std::string& text, const std::filesystem::pat
     if (!world.ok())
       return makeError(world.error().kind, sourceName + ": " + world.error().message);
     p.world = std::move(world).value();
+    std::error_code ec;
+    p.mapDir = std::filesystem::absolute(baseDir, ec).lexically_normal();
     if (auto r = validateProblem(p, sourceName); !r.ok()) return r.error();
     return p;
   } catch (const json::exception& e) {
@@ -310,7 +312,16 @@ Result<Problem> parseProblem(const std::string& text, const std::filesystem::pat
 Result<Problem> readProblem(const std::filesystem::path& file) {
   auto text = readText(file, "problem file");
   if (!text.ok()) return text.error();
-  return parseProblem(*text, file.parent_path(), file.string());
+  auto p = parseProblem(*text, file.parent_path(), file.string());
+  if (!p) return p;
+  std::error_code ec;
+  p->sourceFile = std::filesystem::absolute(file, ec).lexically_normal();
+  return p;
+}
+
+std::filesystem::path mapFile(const Problem& p, std::size_t i) {
+  const std::filesystem::path path = i < p.mapPaths.size() ? p.mapPaths[i] : std::string();
+  return path.is_relative() && !p.mapDir.empty() && !path.empty() ? (p.mapDir / path).lexically_normal() : path;
 }
 
 Result<void> validateProblem(const Problem& p, const std::string& sourceName) {
@@ -355,11 +366,18 @@ Result<void> writeProblem(const Problem& p, const std::filesystem::path& file) {
   }
   if (p.mapPaths.empty())
     return fieldError(ErrorKind::Invalid, source, "maps", "expected at least one map path");
+  return writeText(problemToJson(p).dump(2) + "\n", file);
+}
+
+json problemToJson(const Problem& p, bool absoluteMaps) {
   json j;
   j["format"] = kProblemFormat;
   j["version"] = kProblemFormatVersion;
   j["name"] = p.name;
   j["maps"] = p.mapPaths;
+  if (absoluteMaps) {
+    for (std::size_t i = 0; i < p.mapPaths.size(); ++i) j["maps"][i] = mapFile(p, i).string();
+  }
   j["start"] = {
       {"x", p.start.x}, {"y", p.start.y}, {"heading", p.start.heading}, {"speed", p.start.speed}};
   j["goal"] = {{"x", p.goal.x},
@@ -388,7 +406,7 @@ Result<void> writeProblem(const Problem& p, const std::filesystem::path& file) {
                   {"reroute_time_share", pl.rerouteTimeShare},
                   {"reroute_max_expansions", pl.rerouteMaxExpansions},
                   {"failed_reroute_penalty", pl.failedReroutePenalty}};
-  return writeText(j.dump(2) + "\n", file);
+  return j;
 }
 
 }  // namespace hyposcope

@@ -26,6 +26,7 @@ Palette Palette::paper() {
   p.secondaryReroute = {220, 0, 220, 255};
   p.singleHypothesis = {220, 0, 220, 255};
   p.multiHypothesis = {0, 60, 255, 255};
+  p.everyHypothesis = {230, 159, 0, 255};
   p.start = {0, 60, 255, 255};
   p.goal = {255, 140, 0, 255};
   p.hypothesisTints = {Rgba{0, 170, 0, 255}, Rgba{220, 0, 0, 255}, Rgba{0, 60, 255, 255}};
@@ -49,6 +50,7 @@ Palette Palette::colorBlindSafe() {
   p.secondaryReroute = kPurple;
   p.singleHypothesis = kOrange;
   p.multiHypothesis = kBlue;
+  p.everyHypothesis = kVermillion;  // SH has the orange
   p.start = kBlue;
   p.goal = kOrange;
   p.hypothesisTints = {kGreen, kVermillion, kBlue};
@@ -115,59 +117,65 @@ std::uint64_t nextContentId() {
 }  // namespace
 
 PolylineLayer::PolylineLayer(PolylineLayer&& other) noexcept
-    : style(std::move(other.style)),
-      points_(std::move(other.points_)),
-      starts_(std::move(other.starts_)),
-      colors_(std::move(other.colors_)),
-      contentId_(std::exchange(other.contentId_, 0)) {
-  other.points_.clear();
-  other.starts_.clear();
-  other.colors_.clear();
-}
+    : style(std::move(other.style)), data_(std::move(other.data_)), contentId_(std::exchange(other.contentId_, 0)) {}
 
 PolylineLayer& PolylineLayer::operator=(PolylineLayer&& other) noexcept {
   if (this == &other) return *this;
   style = std::move(other.style);
-  points_ = std::move(other.points_);
-  starts_ = std::move(other.starts_);
-  colors_ = std::move(other.colors_);
+  data_ = std::move(other.data_);
   contentId_ = std::exchange(other.contentId_, 0);
-  other.points_.clear();
-  other.starts_.clear();
-  other.colors_.clear();
   return *this;
 }
 
+PolylineLayer::Storage& PolylineLayer::writable() {
+  if (!data_) {
+    data_ = std::make_shared<Storage>();
+  } else if (data_.use_count() > 1) {
+    data_ = std::make_shared<Storage>(*data_);
+  }
+  return *data_;
+}
+
+const std::vector<Point2>& PolylineLayer::points() const {
+  static const std::vector<Point2> kNone;
+  return data_ ? data_->points : kNone;
+}
+
 void PolylineLayer::addPolyline(std::span<const Point2> points) {
-  if (points_.size() + points.size() > std::numeric_limits<std::uint32_t>::max()) {
+  if (data_ && data_->points.size() + points.size() > std::numeric_limits<std::uint32_t>::max()) {
     throw std::length_error("PolylineLayer: more than 2^32 points");
   }
+  Storage& s = writable();
   contentId_ = nextContentId();
-  starts_.push_back(static_cast<std::uint32_t>(points_.size()));
-  points_.insert(points_.end(), points.begin(), points.end());
-  if (!colors_.empty()) colors_.push_back(style.color);
+  s.starts.push_back(static_cast<std::uint32_t>(s.points.size()));
+  s.points.insert(s.points.end(), points.begin(), points.end());
+  if (!s.colors.empty()) s.colors.push_back(style.color);
 }
 
 void PolylineLayer::addPolyline(std::span<const Point2> points, Rgba color) {
-  if (colors_.empty()) colors_.assign(starts_.size(), style.color);
+  Storage& s = writable();
+  if (s.colors.empty()) s.colors.assign(s.starts.size(), style.color);
   addPolyline(points);
-  colors_.back() = color;
+  data_->colors.back() = color;
 }
 
 void PolylineLayer::reserve(std::size_t polylines, std::size_t points) {
-  starts_.reserve(polylines);
-  points_.reserve(points);
+  Storage& s = writable();
+  s.starts.reserve(polylines);
+  s.points.reserve(points);
 }
 
 std::span<const Point2> PolylineLayer::polyline(std::size_t i) const {
-  const std::size_t begin = starts_.at(i);
-  const std::size_t end = i + 1 < starts_.size() ? starts_[i + 1] : points_.size();
-  return {points_.data() + begin, end - begin};
+  if (!data_) throw std::out_of_range("PolylineLayer::polyline: empty layer");
+  const std::size_t begin = data_->starts.at(i);
+  const std::size_t end = i + 1 < data_->starts.size() ? data_->starts[i + 1] : data_->points.size();
+  return {data_->points.data() + begin, end - begin};
 }
 
 std::size_t PolylineLayer::segmentCount() const {
+  if (!data_) return 0;
   std::size_t n = 0;
-  for (std::size_t i = 0; i < starts_.size(); ++i) {
+  for (std::size_t i = 0; i < data_->starts.size(); ++i) {
     const std::size_t len = polyline(i).size();
     n += len > 0 ? len - 1 : 0;
   }
@@ -232,16 +240,21 @@ std::size_t primitiveCount(const Layer& layer) {
                     layer.content);
 }
 
-Layer* Panel::findLayer(const std::string& name) {
+Layer* Panel::findLayer(std::string_view path) {
   for (Layer& l : layers)
-    if (l.name == name) return &l;
+    if (l.path == path) return &l;
   return nullptr;
 }
 
-const Layer* Panel::findLayer(const std::string& name) const {
+const Layer* Panel::findLayer(std::string_view path) const {
   for (const Layer& l : layers)
-    if (l.name == name) return &l;
+    if (l.path == path) return &l;
   return nullptr;
+}
+
+bool layerPathUnder(std::string_view path, std::string_view prefix) {
+  if (path.size() < prefix.size() || path.substr(0, prefix.size()) != prefix) return false;
+  return path.size() == prefix.size() || prefix.empty() || path[prefix.size()] == '/';
 }
 
 std::optional<Bounds2> worldBounds(const Panel& panel) {
@@ -360,7 +373,7 @@ namespace {
 std::size_t coveredPrimitives(const Panel& panel, const ViewTransform& t, const PixelRect& box) {
   std::size_t n = 0;
   for (const Layer& layer : panel.layers) {
-    if (!layer.visible || layer.name == "expansions" || layer.name == "reroute_search") continue;
+    if (!layer.visible || layer.role == LayerRole::Tree) continue;
     if (const auto* lines = std::get_if<PolylineLayer>(&layer.content)) {
       for (const Point2& q : lines->points()) {
         const auto px = t.toPixel(q);

@@ -201,7 +201,7 @@ void writePolygon(SvgOut& o, const Polygon& poly, const ViewTransform& t) {
 Result<void> writeLayer(SvgOut& o, const Layer& layer, std::size_t panel, std::size_t index,
                         const ViewTransform& t, bool embed) {
   o << "<g class=\"layer\" id=\"p" << static_cast<int>(panel) << "-l" << static_cast<int>(index)
-    << "\" data-layer=\"" << escapeXml(layer.name) << "\"";
+    << "\" data-layer=\"" << escapeXml(layer.path) << "\"";
   Result<void> r;
   std::visit(Overloaded{
                  [&](const ImageLayer& l) {

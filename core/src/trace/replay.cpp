@@ -363,6 +363,17 @@ const std::vector<IterationSpan>& Replay::iterations() const { return data_->ite
 std::size_t Replay::keyframeCount() const { return data_->keyframes.size(); }
 const std::vector<std::string>& Replay::warnings() const { return data_->warnings; }
 
+std::size_t Replay::createdNodes(ContextId c) const {
+  const ContextData* cd = data_->contextData(c);
+  return cd ? cd->states.size() : 0;
+}
+
+std::optional<LatticeState> Replay::createdNodeState(NodeId n, ContextId c) const {
+  const ContextData* cd = data_->contextData(c);
+  if (!cd || n >= cd->states.size() || !(cd->flags[n] & kFlagStateKnown)) return std::nullopt;
+  return cd->states[n];
+}
+
 std::size_t Replay::memoryBytes() const {
   std::size_t bytes = 0;
   for (const auto& c : data_->contexts) {

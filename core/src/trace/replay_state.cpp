@@ -123,6 +123,39 @@ HypothesisState TraceState::hypothesisAt(std::uint32_t h, std::uint64_t event) c
   return hs;
 }
 
+std::optional<HypothesisPath> TraceState::hypothesisPath(std::uint32_t h) const {
+  if (h >= hypotheses_.size()) return std::nullopt;
+  return hypothesisPath(hypotheses_[h]);
+}
+
+std::optional<HypothesisPath> TraceState::hypothesisPath(const HypothesisState& hs) const {
+  if (!hs.evaluated) return std::nullopt;
+  HypothesisPath p;
+  p.hypothesis = hs.hypothesis;
+  const Event* finished = hs.rerouteFinished ? eventAt(*hs.rerouteFinished) : nullptr;
+  const auto* rf = finished ? std::get_if<RerouteFinished>(&finished->payload) : nullptr;
+  if (rf && hs.rerouteSucceeded && hs.rerouteFrom != kNoNode) {
+    p.prefix = pathTo(hs.rerouteFrom);
+    p.reroute = rf->trajectory;
+    p.rerouted = true;
+    return p;
+  }
+  p.failed = hs.rerouteFinished.has_value() && !hs.rerouteSucceeded;
+  if (hs.goalNode != kNoNode) p.prefix = pathTo(hs.goalNode);
+  return p;
+}
+
+void TraceState::nodesChangedBetween(std::uint64_t other, ContextId c, std::vector<NodeId>& out) const {
+  const ContextTable* t = table(c);
+  if (!t) return;
+  const ContextData& cd = data_->contexts[t->slot];
+  const std::uint64_t lo = std::min(step_, other), hi = std::max(step_, other);
+  // Mutations are logged in event order: those of events lo+1 .. hi form one run.
+  auto first = std::upper_bound(cd.mutations.begin(), cd.mutations.end(), lo,
+                                [](std::uint64_t v, const NodeMutation& m) { return v < m.event; });
+  for (auto it = first; it != cd.mutations.end() && it->event <= hi; ++it) out.push_back(it->node);
+}
+
 const Event* TraceState::eventAt(std::uint64_t i) const {
   const auto& ev = data_->events();
   return i < ev.size() ? &ev[i] : nullptr;

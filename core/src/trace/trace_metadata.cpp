@@ -62,7 +62,7 @@ nlohmann::json traceMetadata(const Problem& problem) {
   goal["heading"] = problem.goal.heading ? json(*problem.goal.heading) : json(nullptr);
   const VehicleParams& v = problem.vehicle;
   const PlannerParams& p = problem.planner;
-  return {{"format", "hyposcope-trace-metadata"},
+  json meta = {{"format", "hyposcope-trace-metadata"},
           {"version", kTraceMetadataVersion},
           {"build", {{"version", b.version}, {"gitRev", b.gitRev}, {"buildType", b.buildType}, {"compiler", b.compiler}}},
           {"problem",
@@ -83,6 +83,14 @@ nlohmann::json traceMetadata(const Problem& problem) {
             {"rerouteTimeShare", p.rerouteTimeShare}, {"rerouteMaxExpansions", p.rerouteMaxExpansions},
             {"failedReroutePenalty", p.failedReroutePenalty}}},
           {"mode", modeName(p.mode)}};
+  // Where the problem can be found again (DebugSession, `hyposcope render`): its file, and the
+  // whole document with absolute map paths for when the file has moved.
+  if (!problem.sourceFile.empty()) meta["problem"]["file"] = problem.sourceFile.string();
+  meta["problem"]["document"] = problemToJson(problem, true);
+  for (std::size_t i = 0; i < problem.world.size() && i < problem.mapPaths.size(); ++i) {
+    meta["maps"][i]["file"] = mapFile(problem, i).string();
+  }
+  return meta;
 }
 
 }  // namespace hyposcope

@@ -9,6 +9,7 @@
 #include "hyposcope/trace/trace_file.hpp"
 #include "trace/byte_io.hpp"
 #include "trace/frame.hpp"
+#include "trace/frame_reader.hpp"
 #include "trace/trace_source.hpp"
 
 namespace hyposcope {
@@ -29,33 +30,13 @@ struct TraceFile::State {
   bool recovered = false;
   std::string recoveryMessage;
 
-  Error corrupt(std::uint64_t offset, const std::string& what) const {
-    return makeError(ErrorKind::Corrupt, "trace '" + name + "': " + what + " at offset " + std::to_string(offset));
-  }
-
-  // Reads and checks the frame at `offset` whose payload must end at or before `limit`.
+  [[nodiscard]] trace_detail::FrameReader reader() const { return {*src, name}; }
+  Error corrupt(std::uint64_t offset, const std::string& what) const { return reader().corrupt(offset, what); }
   Result<FrameHeader> frameHeaderAt(std::uint64_t offset, std::uint64_t limit) const {
-    std::uint8_t buf[kTraceFrameHeaderSize];
-    if (offset > limit || limit - offset < kTraceFrameHeaderSize || !src->read(offset, buf, sizeof buf)) {
-      return corrupt(offset, "truncated frame header");
-    }
-    auto h = trace_detail::parseFrameHeader(buf);
-    if (!h) return corrupt(offset, h.error().message);
-    if (h->storedSize > limit - offset - kTraceFrameHeaderSize) {
-      return corrupt(offset, "frame of " + std::to_string(h->storedSize) + " payload bytes runs past byte " +
-                                 std::to_string(limit));
-    }
-    return h;
+    return reader().headerAt(offset, limit);
   }
-
   Result<std::vector<std::uint8_t>> payloadAt(std::uint64_t offset, const FrameHeader& h) const {
-    std::vector<std::uint8_t> stored(h.storedSize);  // bounded by the file size (frameHeaderAt)
-    if (!src->read(offset + kTraceFrameHeaderSize, stored.data(), stored.size())) {
-      return corrupt(offset, "unreadable frame payload");
-    }
-    auto raw = trace_detail::unpackPayload(h, stored);
-    if (!raw) return corrupt(offset, raw.error().message);
-    return raw;
+    return reader().payloadAt(offset, h);
   }
 
   Result<std::vector<Event>> decodeChunk(std::uint64_t offset, const FrameHeader& h) const {
@@ -72,44 +53,12 @@ struct TraceFile::State {
 };
 
 Result<void> TraceFile::State::readHeader() {
-  const std::uint64_t size = src->size();
-  std::uint8_t fixed[trace_detail::kHeaderFixedSize];
-  if (size < 8 || !src->read(0, fixed, 8) || std::memcmp(fixed, kTraceFileMagic.data(), 8) != 0) {
-    if (size < 8 && size > 0 && src->read(0, fixed, size) && std::memcmp(fixed, kTraceFileMagic.data(), size) == 0) {
-      return corrupt(0, "truncated header (" + std::to_string(size) + " bytes)");
-    }
-    return makeError(ErrorKind::Parse, "trace '" + name + "': not a hyposcope trace (no HPSTRACE magic at offset 0)");
-  }
-  if (size < sizeof fixed || !src->read(0, fixed, sizeof fixed)) return corrupt(0, "truncated header");
-  trace_detail::ByteReader r(fixed);
-  (void)r.bytes(8);
-  version = r.u32();
-  const std::uint32_t writerLen = r.u32();
-  if (version < kTraceOldestReadVersion || version > kTraceFormatVersion) {
-    return makeError(ErrorKind::Version, "trace '" + name + "': format version " + std::to_string(version) +
-                                             (version > kTraceFormatVersion ? " is newer than" : " is not known to") +
-                                             " this reader (it reads versions " +
-                                             std::to_string(kTraceOldestReadVersion) + " to " +
-                                             std::to_string(kTraceFormatVersion) + "); written by a different hyposcope");
-  }
-  if (writerLen > kTraceMaxWriterBytes) return corrupt(12, "writer string length " + std::to_string(writerLen));
-  const std::uint64_t headerSize = sizeof fixed + writerLen + 4;
-  if (size < headerSize) return corrupt(0, "truncated header");
-  std::vector<std::uint8_t> header(headerSize);
-  if (!src->read(0, header.data(), header.size())) return corrupt(0, "unreadable header");
-  const std::span<const std::uint8_t> hs(header);
-  trace_detail::ByteReader hr{hs.subspan(headerSize - 4)};
-  if (hr.u32() != traceCrc32(hs.first(headerSize - 4))) return corrupt(0, "header CRC mismatch");
-  writer.assign(header.begin() + sizeof fixed, header.begin() + sizeof fixed + writerLen);
-
-  auto mh = frameHeaderAt(headerSize, size);
-  if (!mh) return mh.error();
-  if (mh->type != TraceFrameType::Metadata) return corrupt(headerSize, "expected the metadata frame");
-  auto raw = payloadAt(headerSize, *mh);
-  if (!raw) return raw.error();
-  metadata = nlohmann::json::parse(raw->begin(), raw->end(), nullptr, false);
-  if (metadata.is_discarded()) return corrupt(headerSize, "metadata is not valid JSON");
-  eventsStart = headerSize + kTraceFrameHeaderSize + mh->storedSize;
+  auto head = trace_detail::readTraceFileHead(reader());
+  if (!head) return head.error();
+  version = head->version;
+  writer = std::move(head->writer);
+  metadata = std::move(head->metadata);
+  eventsStart = head->eventsStart;
   return {};
 }
 

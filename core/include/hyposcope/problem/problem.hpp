@@ -8,6 +8,8 @@
 #include <string>
 #include <vector>
 
+#include <nlohmann/json.hpp>
+
 #include "hyposcope/problem/params.hpp"
 #include "hyposcope/base/result.hpp"
 #include "hyposcope/world/world_stack.hpp"
@@ -36,6 +38,8 @@ struct GoalRegion {
 struct Problem {
   std::string name;
   std::vector<std::string> mapPaths;  // as written in the file (relative to it), newest first
+  std::filesystem::path sourceFile;   // the problem file it was read from (absolute); empty if made in memory
+  std::filesystem::path mapDir;       // what relative mapPaths are relative to (absolute); empty if unknown
   WorldStack world;
   StartState start;
   GoalRegion goal;
@@ -51,6 +55,11 @@ struct Problem {
                                            const std::string& sourceName);
 // Writes the problem JSON (not the maps; the caller writes those to mapPaths).
 [[nodiscard]] Result<void> writeProblem(const Problem& problem, const std::filesystem::path& file);
+// The problem document writeProblem writes. With `absoluteMaps`, relative map paths are resolved
+// against mapDir (when known), so the document reads back from anywhere (trace metadata).
+[[nodiscard]] nlohmann::json problemToJson(const Problem& problem, bool absoluteMaps = false);
+// Map i's file: mapPaths[i], resolved against mapDir when relative and mapDir is known.
+[[nodiscard]] std::filesystem::path mapFile(const Problem& problem, std::size_t i);
 
 // Checks what the reader cannot check field by field: the start inside some map, finite numbers.
 [[nodiscard]] Result<void> validateProblem(const Problem& problem, const std::string& sourceName);

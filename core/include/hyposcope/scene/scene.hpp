@@ -15,6 +15,7 @@
 #include <optional>
 #include <span>
 #include <string>
+#include <string_view>
 #include <variant>
 #include <vector>
 
@@ -53,6 +54,7 @@ struct Palette {
   Rgba secondaryReroute;  // a reroute in a secondary hypothesis
   Rgba singleHypothesis;  // SH planner's path in comparisons
   Rgba multiHypothesis;   // multi-hypothesis planner's path in comparisons
+  Rgba everyHypothesis;   // VEH planner's path in comparisons
   Rgba start;
   Rgba goal;
   std::array<Rgba, 3> hypothesisTints;  // primary, secondary, tertiary maps when overlaid
@@ -106,6 +108,9 @@ struct LineStyle {
 };
 
 // Many polylines with one style, stored flat (CSR) so a million segments cost two allocations.
+// The geometry is shared between copies and copied only when a shared copy is changed, so copying
+// a layer (into several panels, into a cached scene) costs no copy of its points, and a copy may be
+// read on another thread while the original is rebuilt.
 class PolylineLayer {
  public:
   LineStyle style;
@@ -122,12 +127,14 @@ class PolylineLayer {
   void addSegment(Point2 a, Point2 b) { addPolyline(std::array<Point2, 2>{a, b}); }
   void reserve(std::size_t polylines, std::size_t points);
 
-  [[nodiscard]] std::size_t polylineCount() const { return starts_.size(); }
+  [[nodiscard]] std::size_t polylineCount() const { return data_ ? data_->starts.size() : 0; }
   [[nodiscard]] std::span<const Point2> polyline(std::size_t i) const;
-  [[nodiscard]] Rgba color(std::size_t i) const { return colors_.empty() ? style.color : colors_[i]; }
+  [[nodiscard]] Rgba color(std::size_t i) const {
+    return !data_ || data_->colors.empty() ? style.color : data_->colors[i];
+  }
   [[nodiscard]] std::size_t segmentCount() const;
-  [[nodiscard]] const std::vector<Point2>& points() const { return points_; }
-  [[nodiscard]] bool hasPerPolylineColors() const { return !colors_.empty(); }
+  [[nodiscard]] const std::vector<Point2>& points() const;
+  [[nodiscard]] bool hasPerPolylineColors() const { return data_ && !data_->colors.empty(); }
 
   // Names the geometry and per-polyline colours (not `style`): two layers with the same id hold
   // the same content. Every add* call gives the layer a new id from a process-wide counter (never
@@ -136,9 +143,13 @@ class PolylineLayer {
   [[nodiscard]] std::uint64_t contentId() const { return contentId_; }
 
  private:
-  std::vector<Point2> points_;
-  std::vector<std::uint32_t> starts_;  // first point of each polyline in points_
-  std::vector<Rgba> colors_;           // empty, or one per polyline
+  struct Storage {
+    std::vector<Point2> points;
+    std::vector<std::uint32_t> starts;  // first point of each polyline in points
+    std::vector<Rgba> colors;           // empty, or one per polyline
+  };
+  Storage& writable();  // the storage, copied first when another layer shares it
+  std::shared_ptr<Storage> data_;  // null while empty
   std::uint64_t contentId_ = 0;
 };
 
@@ -186,12 +197,25 @@ struct TextLayer {
 
 using LayerContent = std::variant<ImageLayer, PolylineLayer, PointLayer, PolygonLayer, TextLayer>;
 
+// What a layer is for, as data the legend placement and the front ends read (never its path).
+enum class LayerRole : std::uint8_t {
+  Content,  // paths, markers, shapes: what a legend must not cover
+  Map,      // a cost map under everything
+  Tree,     // a search tree: it fills the map, so the legend placement ignores it
+};
+
 struct Layer {
-  std::string name;  // "maps", "expansions", "open", "revised", "invalid", "divergence",
-                     // "reroutes", "solution", "hypothesis_paths", "start_goal", ...
+  // Unique within its panel and '/'-separated, from the general to the particular, so a front
+  // end can toggle a whole branch: "panel0/search/open/b2" (trace scenes, trace_scene.hpp), or a
+  // plain word in hand-made scenes ("maps", "solution").
+  std::string path;
   bool visible = true;
   LayerContent content;
+  LayerRole role = LayerRole::Content;
 };
+
+// True when `path` is `prefix` or lies below it ("panel0/search" covers "panel0/search/open/b2").
+[[nodiscard]] bool layerPathUnder(std::string_view path, std::string_view prefix);
 
 // Primitives a layer draws: 1 per image, polylines, markers, polygons or labels.
 [[nodiscard]] std::size_t primitiveCount(const Layer& layer);
@@ -205,8 +229,9 @@ struct Panel {
   std::vector<Layer> layers;
   bool scaleBar = true;
 
-  [[nodiscard]] Layer* findLayer(const std::string& name);
-  [[nodiscard]] const Layer* findLayer(const std::string& name) const;
+  // The layer whose path is exactly `path`.
+  [[nodiscard]] Layer* findLayer(std::string_view path);
+  [[nodiscard]] const Layer* findLayer(std::string_view path) const;
 };
 
 enum class LegendKind : std::uint8_t { Line, Marker, Patch };
@@ -218,7 +243,7 @@ struct LegendEntry {
 };
 
 // Auto: the corner of the last panel whose legend box covers the least of its lines and markers
-// (the search trees "expansions" and "reroute_search" not counted: they fill the map), the first
+// (layers of role Tree not counted: they fill the map), the first
 // of TopRight, TopLeft, BottomRight, BottomLeft on a tie; BottomLeft only when the panel has no
 // scale bar there.
 enum class LegendCorner : std::uint8_t { TopRight, TopLeft, BottomRight, BottomLeft, Auto };

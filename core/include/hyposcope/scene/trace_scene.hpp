@@ -1,41 +1,32 @@
 // From a replayed search state to a Scene (scene.hpp): the one road from a trace step to a
-// picture, used by `hyposcope render`, the viewer and the server. GL-free: tests count and bound
-// the primitives of every layer.
+// picture, used by the CLI, the viewer and the server through the DebugSession. GL-free: tests
+// count and bound the primitives of every layer.
+//
+// TraceSceneBuilder keeps the scene of the step it built last and changes only what differs at
+// the step asked for: the maps and the start and goal are built once for a set of options; the
+// main search's nodes are drawn in blocks of kSceneBlockNodes consecutive nodes, and a block is
+// rebuilt only when one of its nodes changed between the two steps; paths are rebuilt each step
+// and keep their content id when their points did not change. A layer that was not rebuilt keeps
+// its content id, so the renderer keeps its GPU buffers.
 #pragma once
 
 #include <array>
 #include <cstdint>
-#include <filesystem>
 #include <memory>
 #include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
 
-#include "hyposcope/problem/problem.hpp"
-#include "hyposcope/trace/replay.hpp"
 #include "hyposcope/base/result.hpp"
-#include "hyposcope/scene/scene.hpp"
 #include "hyposcope/lattice/search_space.hpp"
+#include "hyposcope/problem/problem.hpp"
+#include "hyposcope/scene/scene.hpp"
+#include "hyposcope/scene/view_spec.hpp"
+#include "hyposcope/trace/replay.hpp"
 #include "hyposcope/trace/trace.hpp"
 
 namespace hyposcope {
-
-// Layer names, in drawing order. `--layers` takes any subset.
-inline constexpr std::array<std::string_view, 11> kTraceLayerNames{
-    "maps",             // each panel's cost maps (the first grey, any further ones tinted)
-    "expansions",       // the main search's tree: every reached node's edge from its parent, as the swept primitive curve
-    "reroute_search",   // the tree of the reroute sub-search active at this step
-    "open",             // nodes on OPEN
-    "revised",          // nodes removed by graph revision
-    "invalid",          // nodes marked invalid by graph revision
-    "divergence",       // each hypothesis's divergence point
-    "hypothesis_paths", // the evaluated goal's path (valid in the primary) in each panel's hypotheses
-    "reroutes",         // reroute trajectories from the divergence points
-    "solution",         // the best solution so far (its primary trajectory)
-    "start_goal",       // start pose with the vehicle footprint, goal region
-};
-// Also accepted by `--layers`: "scale_bar" and "legend".
 
 // What a picture of a trace needs besides the events: the maps and the lattice geometry.
 class SceneSource {
@@ -45,6 +36,9 @@ class SceneSource {
   [[nodiscard]] const SearchSpace& space() const { return *space_; }
   [[nodiscard]] std::size_t mapCount() const { return maps_.size(); }
   [[nodiscard]] std::shared_ptr<const CostMap> map(std::size_t h) const { return maps_.at(h); }
+  // World position of a lattice state's (x, y), and back (continuous lattice coordinates).
+  [[nodiscard]] Point2 position(const LatticeState& s) const;
+  [[nodiscard]] Point2 toLattice(Point2 world) const;
 
  private:
   std::shared_ptr<const Problem> problem_;
@@ -52,20 +46,11 @@ class SceneSource {
   std::vector<std::shared_ptr<const CostMap>> maps_;
 };
 
-// The problem a trace was planned on. With `override`, that problem file; otherwise the file the
-// trace's metadata names (`plan --trace` records it). Either way every map's content hash must
-// equal the one recorded in the trace (the error names the map and both hashes), and the map
-// count must cover the trace's hypotheses.
-[[nodiscard]] Result<Problem> problemForTrace(const Trace& trace,
-                                              const std::optional<std::filesystem::path>& override = std::nullopt);
-
-struct ScenePanelSpec {
-  std::vector<std::uint32_t> hypotheses;  // maps shown: the first grey, any further ones tinted over it
-  std::string title;                       // empty: "primary hypothesis", "secondary hypothesis", ...
-};
-
 struct TraceViewOptions {
-  std::vector<std::string> layers;         // empty: every layer, scale bar and legend
+  std::vector<std::string> layers;         // kinds and extras drawn; empty: every one
+  // Kinds drawn but hidden (Layer::visible false, left out of the legend): a front end toggles a
+  // kind here without the scene being rebuilt.
+  std::vector<std::string> hidden;
   std::vector<ScenePanelSpec> panels;      // empty: one panel per hypothesis (at most 3), SH/VEH: primary only
   Palette palette = Palette::paper();
   float mapOpacity = 1.0f;
@@ -74,12 +59,40 @@ struct TraceViewOptions {
   float expansionWidthPx = 0.75f;
 };
 
-// Checks layer names (the error lists the known ones).
-[[nodiscard]] Result<void> validateLayerNames(const std::vector<std::string>& layers);
-// Parses `--panels`: "primary,secondary" (one panel each), "0,1,2", or "overlay" / "0+1+2"
-// (one panel with several maps). Errors name the bad token and the hypothesis count.
-[[nodiscard]] Result<std::vector<ScenePanelSpec>> parsePanels(std::string_view text, std::uint32_t hypotheses);
+// Nodes per block of the incremental scene (a power of two).
+inline constexpr std::uint32_t kSceneBlockNodes = 2048;
 
+// What the last update() did.
+struct SceneUpdateStats {
+  bool full = false;             // everything built anew (first call, other options, other panels)
+  std::size_t blocks = 0;        // node blocks in the scene (main search and active reroute)
+  std::size_t blocksBuilt = 0;   // of those, built by this update
+  std::size_t layers = 0;        // layers in the scene
+  std::size_t layersBuilt = 0;   // layers whose content this update built (the rest were kept)
+  double milliseconds = 0.0;
+};
+
+class TraceSceneBuilder {
+ public:
+  explicit TraceSceneBuilder(std::shared_ptr<const SceneSource> source);
+  TraceSceneBuilder(TraceSceneBuilder&&) noexcept;
+  TraceSceneBuilder& operator=(TraceSceneBuilder&&) noexcept;
+  ~TraceSceneBuilder();
+
+  // The scene of `state`'s step. The reference stays valid until the next update() or reset().
+  // Every state passed must come from the same Replay (the builder compares its steps).
+  [[nodiscard]] Result<const Scene*> update(const TraceState& state, const TraceViewOptions& options = {});
+  [[nodiscard]] const SceneUpdateStats& stats() const;
+  // Forgets the last scene: the next update builds everything.
+  void reset();
+
+  struct Impl;
+
+ private:
+  std::unique_ptr<Impl> impl_;
+};
+
+// One scene built from nothing (a fresh builder).
 [[nodiscard]] Result<Scene> buildScene(const TraceState& state, const SceneSource& source,
                                        const TraceViewOptions& options = {});
 

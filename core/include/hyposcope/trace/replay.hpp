@@ -69,6 +69,18 @@ struct HypothesisState {
   std::optional<double> cost;         // the goal-edge cost in this hypothesis (GoalEdgeCostUpdated)
 };
 
+// Hypothesis h's own path as the latest evaluation left it: the main search's back-pointer path
+// from the start to where the path stops being valid in h (the node the reroute left from, after
+// any back-off), then the reroute trajectory to the goal region. A path valid in h is the path to
+// the evaluated goal with no reroute; a failed reroute leaves the path to the goal and `failed`.
+struct HypothesisPath {
+  std::uint32_t hypothesis = 0;
+  std::vector<NodeId> prefix;             // main-context nodes, start first
+  std::vector<TrajectoryPose> reroute;    // world poses from prefix.back() into the goal region
+  bool rerouted = false;
+  bool failed = false;
+};
+
 class Replay;
 class ReplayBuilder;
 struct ReplayData;
@@ -102,6 +114,13 @@ class TraceState {
   // Hypothesis h as it stood after an earlier event (e.g. when a candidate was created); an
   // unevaluated state when h is out of range or nothing had happened yet.
   [[nodiscard]] HypothesisState hypothesisAt(std::uint32_t h, std::uint64_t event) const;
+  // Hypothesis h's path at this step (nullopt before its first evaluation); from `hs` when given.
+  [[nodiscard]] std::optional<HypothesisPath> hypothesisPath(std::uint32_t h) const;
+  [[nodiscard]] std::optional<HypothesisPath> hypothesisPath(const HypothesisState& hs) const;
+  // Nodes of context c whose record differs between this step and step `other` (created, or
+  // changed by an event between the two), each at least once. With different ARA* iterations
+  // every node's derived status may differ too: check iteration() before relying on this alone.
+  void nodesChangedBetween(std::uint64_t other, ContextId c, std::vector<NodeId>& out) const;
   // The trace's event at index i (for trajectories a hypothesis state points to); nullptr beyond it.
   [[nodiscard]] const Event* eventAt(std::uint64_t i) const;
   [[nodiscard]] Mode mode() const;
@@ -179,6 +198,12 @@ class Replay {
   [[nodiscard]] const std::vector<IterationSpan>& iterations() const;
   // The context stack after event k (main first).
   [[nodiscard]] std::vector<ContextId> contextStackAt(std::uint64_t k) const;
+
+  // The nodes of context c that the replayed events created, ids 0 .. createdNodes(c) - 1 in the
+  // order of creation (so the nodes existing at step k are a prefix of them), and each one's
+  // lattice state (nullopt in a damaged trace that named a node before creating it).
+  [[nodiscard]] std::size_t createdNodes(ContextId c = 0) const;
+  [[nodiscard]] std::optional<LatticeState> createdNodeState(NodeId n, ContextId c = 0) const;
 
   // For benchmarks and docs: keyframes stored and the bytes they hold.
   [[nodiscard]] std::size_t keyframeCount() const;
