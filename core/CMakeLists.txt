@@ -1,11 +1,21 @@
 # hyposcope_core: the planner, the trace and everything a picture is computed from.
 # It must never include GL, GLFW, EGL, ImGui or HTTP headers (checked by the core_purity test).
+
+# yaml-cpp reads ROS map YAML (core/src/world/ros_map_yaml.cpp), as map_server does. Debian 12's
+# 0.7 names its target yaml-cpp; 0.8 adds yaml-cpp::yaml-cpp.
+find_package(yaml-cpp REQUIRED)
+if(TARGET yaml-cpp::yaml-cpp)
+  set(HYPOSCOPE_YAML_CPP yaml-cpp::yaml-cpp)
+else()
+  set(HYPOSCOPE_YAML_CPP yaml-cpp)
+endif()
+
 file(GLOB_RECURSE HYPOSCOPE_CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 add_library(hyposcope_core STATIC ${HYPOSCOPE_CORE_SOURCES})
 target_include_directories(hyposcope_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
                                           PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(hyposcope_core PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json
-                                     PRIVATE PNG::PNG PkgConfig::ZSTD Threads::Threads)
+                                     PRIVATE PNG::PNG PkgConfig::ZSTD Threads::Threads ${HYPOSCOPE_YAML_CPP})
 target_compile_definitions(hyposcope_core PRIVATE
   HYPOSCOPE_VERSION="${PROJECT_VERSION}"
   HYPOSCOPE_BUILD_TYPE="${CMAKE_BUILD_TYPE}")
