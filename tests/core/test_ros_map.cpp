@@ -1,6 +1,7 @@
-// ROS map_server YAML + image: parsing, the ROS1 conversion rules, round trips, bad input, and
-// the real maps in ../shared/maps. Expected costs are computed here from the map_server formulas
-// (occ = (255 - v) / 255 and the thresholds), not read back from the code under test.
+// ROS map_server YAML + image: the ROS1 conversion rules, round trips, bad images, and the real
+// maps in ../shared/maps (the YAML itself is tested in test_ros_map_yaml.cpp). Expected costs are
+// computed here from the map_server formulas (occ = (255 - v) / 255 and the thresholds), not read
+// back from the code under test.
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -43,80 +44,6 @@ std::uint8_t trinaryCost(double mean, double occTh, double freeTh, bool negate =
   if (occ > occTh) return 254;
   if (occ < freeTh) return 0;
   return 255;
-}
-
-TEST(RosMapYaml, ParsesCommentsQuotesDefaultsAndTrailingSpaces) {
-  const std::string text =
-      "# a map\n"
-      "image: \"my map.pgm\"   # quoted, with a space\n"
-      "resolution: 0.05   \n"
-      "origin: [ -10.5, 3 , 0.25 ]\n"
-      "\n";
-  auto meta = parseRosMapYaml(text, "m.yaml");
-  ASSERT_TRUE(meta.ok()) << meta.error().describe();
-  EXPECT_EQ(meta->image, "my map.pgm");
-  EXPECT_DOUBLE_EQ(meta->resolution, 0.05);
-  EXPECT_EQ(meta->origin, (Pose2{-10.5, 3.0, 0.25}));
-  EXPECT_FALSE(meta->negate);
-  EXPECT_DOUBLE_EQ(meta->occupiedThresh, 0.65);
-  EXPECT_DOUBLE_EQ(meta->freeThresh, 0.196);
-  EXPECT_EQ(meta->mode, RosMapMode::Trinary);
-  auto full = parseRosMapYaml(
-      "image: 'a.png'\nresolution: 1\norigin: [0,0,0]\nnegate: 1\nmode: scale\n"
-      "occupied_thresh: 0.9\nfree_thresh: 0.1\n",
-      "f.yaml");
-  ASSERT_TRUE(full.ok()) << full.error().describe();
-  EXPECT_TRUE(full->negate);
-  EXPECT_EQ(full->mode, RosMapMode::Scale);
-  EXPECT_DOUBLE_EQ(full->occupiedThresh, 0.9);
-  EXPECT_DOUBLE_EQ(full->freeThresh, 0.1);
-}
-
-void expectError(const std::string& yaml, ErrorKind kind,
-                 const std::vector<std::string>& mentions) {
-  auto r = parseRosMapYaml(yaml, "bad.yaml");
-  ASSERT_FALSE(r.ok()) << yaml;
-  EXPECT_EQ(r.error().kind, kind) << yaml << " -> " << r.error().describe();
-  EXPECT_NE(r.error().message.find("bad.yaml"), std::string::npos);
-  for (const auto& m : mentions)
-    EXPECT_NE(r.error().message.find(m), std::string::npos) << r.error().message;
-}
-
-TEST(RosMapYaml, MissingResolution) {
-  expectError("image: a.pgm\norigin: [0, 0, 0]\n", ErrorKind::Invalid, {"resolution"});
-}
-
-TEST(RosMapYaml, NegativeZeroAndNanResolution) {
-  expectError("image: a.pgm\nresolution: -0.05\norigin: [0, 0, 0]\n", ErrorKind::Invalid,
-              {":2:", "resolution"});
-  expectError("image: a.pgm\nresolution: 0\norigin: [0, 0, 0]\n", ErrorKind::Invalid,
-              {":2:", "resolution"});
-  expectError("image: a.pgm\nresolution: nan\norigin: [0, 0, 0]\n", ErrorKind::Invalid,
-              {"resolution", "finite"});
-  expectError("image: a.pgm\nresolution: fast\norigin: [0, 0, 0]\n", ErrorKind::Invalid,
-              {"resolution"});
-}
-
-TEST(RosMapYaml, UnknownModeAndMalformedOrigin) {
-  expectError("image: a.pgm\nresolution: 1\norigin: [0, 0, 0]\nmode: fancy\n", ErrorKind::Invalid,
-              {":4:", "mode"});
-  expectError("image: a.pgm\nresolution: 1\norigin: [0, 0]\n", ErrorKind::Invalid,
-              {":3:", "origin"});
-  expectError("image: a.pgm\nresolution: 1\norigin: [0, x, 0]\n", ErrorKind::Invalid, {"origin"});
-  expectError("image: a.pgm\nresolution: 1\norigin: 0, 0, 0\n", ErrorKind::Parse,
-              {"origin", "[x, y, yaw]"});
-  expectError("image: a.pgm\nresolution: 1\n", ErrorKind::Invalid, {"origin"});
-}
-
-TEST(RosMapYaml, TyposDuplicatesAndBadThresholdsAreErrors) {
-  expectError("image: a.pgm\nresolution: 1\norigin: [0,0,0]\nfree_tresh: 0.2\n", ErrorKind::Invalid,
-              {"free_tresh"});
-  expectError("image: a.pgm\nresolution: 1\nresolution: 2\norigin: [0,0,0]\n", ErrorKind::Invalid,
-              {"duplicate"});
-  expectError("image: a.pgm\nresolution: 1\norigin: [0,0,0]\nfree_thresh: 0.7\n",
-              ErrorKind::Invalid, {"free_thresh"});
-  expectError("image: a.pgm\nresolution: 1\norigin: [0,0,0]\nnegate: maybe\n", ErrorKind::Invalid,
-              {"negate"});
 }
 
 TEST_F(RosMap, ImageRowZeroIsTheTopAndOriginIsTheLowerLeftPixel) {

@@ -1,203 +1,19 @@
-// ROS map_server maps: a flat YAML file plus a PGM or PNG image. The conversion follows ROS1
-// map_server (image_loader.cpp) and is described, with the Nav2 differences, in docs/formats.md,
-// section "ROS maps".
+// ROS map_server maps: a YAML file (read in ros_map_yaml.cpp) plus a PGM or PNG image. The
+// conversion follows ROS1 map_server (image_loader.cpp) and is described, with the Nav2
+// differences, in docs/formats.md, section "ROS maps".
 #include <algorithm>
-#include <charconv>
 #include <cmath>
-#include <cstdlib>
 #include <fstream>
-#include <set>
 #include <sstream>
 #include <string>
 #include <vector>
 
 #include "hyposcope/world/map_io.hpp"
 #include "hyposcope/world/png_codec.hpp"
+#include "ros_map_yaml.hpp"
 
 namespace hyposcope {
 namespace {
-
-// hyposcope's own YAML key: in mode raw, pixel values are costs 0..255 on our scale (written by
-// writeRosMap when the costs cannot be expressed in trinary mode). map_server ignores it.
-constexpr const char* kRawCostsKey = "hyposcope_raw_costs";
-
-std::string trim(const std::string& s) {
-  const auto b = s.find_first_not_of(" \t\r");
-  if (b == std::string::npos) return "";
-  const auto e = s.find_last_not_of(" \t\r");
-  return s.substr(b, e - b + 1);
-}
-
-// Removes a '#' comment that is not inside quotes (YAML: '#' starts a comment after whitespace
-// or at the start of the line).
-std::string stripComment(const std::string& line) {
-  char quote = 0;
-  for (std::size_t i = 0; i < line.size(); ++i) {
-    const char c = line[i];
-    if (quote != 0) {
-      if (c == quote) quote = 0;
-    } else if (c == '"' || c == '\'') {
-      quote = c;
-    } else if (c == '#' && (i == 0 || line[i - 1] == ' ' || line[i - 1] == '\t')) {
-      return line.substr(0, i);
-    }
-  }
-  return line;
-}
-
-bool parseDouble(const std::string& text, double& out) {
-  if (text.empty()) return false;
-  char* end = nullptr;
-  out = std::strtod(text.c_str(), &end);
-  return end == text.c_str() + text.size();
-}
-
-std::string unquote(const std::string& v, bool& ok) {
-  ok = true;
-  if (v.size() >= 1 && (v.front() == '"' || v.front() == '\'')) {
-    if (v.size() < 2 || v.back() != v.front()) {
-      ok = false;
-      return v;
-    }
-    return v.substr(1, v.size() - 2);
-  }
-  return v;
-}
-
-std::string formatDouble(double v) {
-  char buf[64];
-  const auto r = std::to_chars(buf, buf + sizeof buf, v);
-  return std::string(buf, r.ptr);
-}
-
-Error yamlError(ErrorKind kind, const std::string& source, int line, const std::string& what) {
-  return makeError(kind, source + ":" + std::to_string(line) + ": " + what);
-}
-
-struct RawYaml {
-  RosMapMeta meta;
-  bool rawCosts = false;
-};
-
-Result<RawYaml> parseYaml(const std::string& text, const std::string& source) {
-  static const std::set<std::string> kKnown = {"image",  "resolution",      "origin",
-                                               "negate", "occupied_thresh", "free_thresh",
-                                               "mode",   kRawCostsKey};
-  RawYaml out;
-  std::set<std::string> seen;
-  std::istringstream is(text);
-  std::string rawLine;
-  int lineNo = 0;
-  while (std::getline(is, rawLine)) {
-    ++lineNo;
-    const std::string line = trim(stripComment(rawLine));
-    if (line.empty() || (line == "---" && seen.empty())) continue;
-    if (rawLine.front() == ' ' || rawLine.front() == '\t' || line.front() == '-') {
-      return yamlError(ErrorKind::Unsupported, source, lineNo,
-                       "nested YAML is not supported (expected flat 'key: value' lines)");
-    }
-    const auto colon = line.find(':');
-    if (colon == std::string::npos)
-      return yamlError(ErrorKind::Parse, source, lineNo, "expected 'key: value'");
-    const std::string key = trim(line.substr(0, colon));
-    const std::string value = trim(line.substr(colon + 1));
-    if (kKnown.count(key) == 0) {
-      return yamlError(ErrorKind::Invalid, source, lineNo,
-                       "unknown key '" + key +
-                           "' (expected image, resolution, origin, negate, occupied_thresh, "
-                           "free_thresh, mode)");
-    }
-    if (!seen.insert(key).second)
-      return yamlError(ErrorKind::Invalid, source, lineNo, "duplicate key '" + key + "'");
-    bool quotedOk = true;
-    const std::string v = unquote(value, quotedOk);
-    if (!quotedOk)
-      return yamlError(ErrorKind::Parse, source, lineNo, key + ": unterminated quoted string");
-    auto number = [&](double& dst) -> Result<void> {
-      if (!parseDouble(v, dst) || !std::isfinite(dst)) {
-        return yamlError(ErrorKind::Invalid, source, lineNo,
-                         key + ": expected a finite number, got '" + v + "'");
-      }
-      return {};
-    };
-    if (key == "image") {
-      if (v.empty())
-        return yamlError(ErrorKind::Invalid, source, lineNo, "image: expected a file name");
-      out.meta.image = v;
-    } else if (key == "resolution") {
-      if (auto r = number(out.meta.resolution); !r.ok()) return r.error();
-      if (out.meta.resolution <= 0.0) {
-        return yamlError(ErrorKind::Invalid, source, lineNo,
-                         "resolution: expected a value > 0 (m/cell), got " + v);
-      }
-    } else if (key == "origin") {
-      if (v.size() < 2 || v.front() != '[' || v.back() != ']') {
-        return yamlError(ErrorKind::Parse, source, lineNo,
-                         "origin: expected [x, y, yaw], got '" + v + "'");
-      }
-      std::vector<double> parts;
-      std::stringstream ss(v.substr(1, v.size() - 2));
-      std::string item;
-      while (std::getline(ss, item, ',')) {
-        double d = 0.0;
-        if (!parseDouble(trim(item), d) || !std::isfinite(d)) {
-          return yamlError(ErrorKind::Invalid, source, lineNo,
-                           "origin: expected three finite numbers [x, y, yaw], got '" + v + "'");
-        }
-        parts.push_back(d);
-      }
-      if (parts.size() != 3) {
-        return yamlError(
-            ErrorKind::Invalid, source, lineNo,
-            "origin: expected three numbers [x, y, yaw], got " + std::to_string(parts.size()));
-      }
-      out.meta.origin = Pose2{parts[0], parts[1], parts[2]};
-    } else if (key == "negate" || key == kRawCostsKey) {
-      bool flag = false;
-      if (v == "0" || v == "false") {
-        flag = false;
-      } else if (v == "1" || v == "true") {
-        flag = true;
-      } else {
-        return yamlError(ErrorKind::Invalid, source, lineNo,
-                         key + ": expected 0, 1, true or false, got '" + v + "'");
-      }
-      (key == "negate" ? out.meta.negate : out.rawCosts) = flag;
-    } else if (key == "occupied_thresh") {
-      if (auto r = number(out.meta.occupiedThresh); !r.ok()) return r.error();
-    } else if (key == "free_thresh") {
-      if (auto r = number(out.meta.freeThresh); !r.ok()) return r.error();
-    } else if (key == "mode") {
-      if (v == "trinary") {
-        out.meta.mode = RosMapMode::Trinary;
-      } else if (v == "scale") {
-        out.meta.mode = RosMapMode::Scale;
-      } else if (v == "raw") {
-        out.meta.mode = RosMapMode::Raw;
-      } else {
-        return yamlError(ErrorKind::Invalid, source, lineNo,
-                         "mode: expected trinary, scale or raw, got '" + v + "'");
-      }
-    }
-  }
-  for (const char* required : {"image", "resolution", "origin"}) {
-    if (seen.count(required) == 0) {
-      return makeError(ErrorKind::Invalid, source + ": missing required key '" + required + "'");
-    }
-  }
-  const auto& m = out.meta;
-  if (m.freeThresh < 0.0 || m.occupiedThresh > 1.0 || !(m.freeThresh < m.occupiedThresh)) {
-    return makeError(ErrorKind::Invalid, source + ": thresholds free_thresh " +
-                                             formatDouble(m.freeThresh) + ", occupied_thresh " +
-                                             formatDouble(m.occupiedThresh) +
-                                             ": expected 0 <= free_thresh < occupied_thresh <= 1");
-  }
-  if (out.rawCosts && m.mode != RosMapMode::Raw) {
-    return makeError(ErrorKind::Invalid,
-                     source + ": " + kRawCostsKey + " is only meaningful with mode: raw");
-  }
-  return out;
-}
 
 // The image as map_server sees it: per pixel the sum of the averaged channels and the alpha.
 struct MapImage {
@@ -264,19 +80,13 @@ std::uint8_t occupancyValueToCost(int value) {
 
 }  // namespace
 
-Result<RosMapMeta> parseRosMapYaml(const std::string& text, const std::string& sourceName) {
-  auto r = parseYaml(text, sourceName);
-  if (!r.ok()) return r.error();
-  return r->meta;
-}
-
 Result<CostMap> readRosMap(const std::filesystem::path& yamlFile) {
   const std::string source = yamlFile.string();
   std::ifstream is(yamlFile, std::ios::binary);
   if (!is) return makeError(ErrorKind::Io, source + ": cannot open the map YAML");
   std::stringstream text;
   text << is.rdbuf();
-  auto parsed = parseYaml(text.str(), source);
+  auto parsed = readRosMapYamlText(text.str(), source);
   if (!parsed.ok()) return parsed.error();
   const RosMapMeta& meta = parsed->meta;
   std::filesystem::path imagePath = meta.image;
@@ -373,9 +183,10 @@ Result<void> writeRosMap(const CostMap& map, const std::filesystem::path& yamlFi
   y << "# written by hyposcope; see docs/formats.md, \"ROS maps\"\n";
   y << "image: \"" << imageFileName << "\"\n";
   y << "mode: " << (trinary ? "trinary" : "raw") << "\n";
-  y << "resolution: " << formatDouble(map.resolution()) << "\n";
-  y << "origin: [" << formatDouble(map.origin().x) << ", " << formatDouble(map.origin().y) << ", "
-    << formatDouble(map.origin().yaw) << "]\n";
+  y << "resolution: " << formatShortestDouble(map.resolution()) << "\n";
+  y << "origin: [" << formatShortestDouble(map.origin().x) << ", "
+    << formatShortestDouble(map.origin().y) << ", " << formatShortestDouble(map.origin().yaw)
+    << "]\n";
   y << "negate: 0\noccupied_thresh: 0.65\nfree_thresh: 0.196\n";
   if (!trinary)
     y << kRawCostsKey << ": 1  # pixel values are hyposcope costs 0..255, not occupancy 0..100\n";

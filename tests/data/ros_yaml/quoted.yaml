@@ -1,0 +1,8 @@
+# Quoted keys and values; "\x79" is a double-quoted escape for "y".
+"image": "tin\x79.pgm"
+'resolution': '0.5'
+origin: ["-1.5", '2.0', 0.5]
+negate: "0"
+occupied_thresh: !!float 0.65
+free_thresh: "0.196"
+mode: 'trinary'
