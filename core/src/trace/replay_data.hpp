@@ -64,6 +64,14 @@ inline ReplayStatus derivedStatus(const NodeMutation& m, std::uint32_t iteration
   return m.status;
 }
 
+// Which events name each node and each lattice cell, built on the first query that needs it and
+// extended on later ones as the trace grows.
+struct TouchIndex {
+  std::uint64_t indexed = 0;  // events indexed
+  std::unordered_map<std::uint64_t, std::vector<std::uint32_t>> byNode;  // (context, node) -> events
+  std::unordered_map<std::uint64_t, std::vector<std::uint32_t>> byCell;  // (x, y) -> events
+};
+
 struct ReplayData {
   const Trace* trace = nullptr;
   ReplayOptions options;
@@ -79,6 +87,7 @@ struct ReplayData {
   std::vector<std::uint64_t> solutions;            // main-context SolutionImproved
   std::vector<std::vector<HypothesisRecord>> hypothesisHistory;  // per hypothesis
   std::vector<std::string> warnings;
+  mutable TouchIndex touches;  // navigation's cache; the session's owner thread only
 
   // The events folded so far (the trace may already hold more).
   [[nodiscard]] std::span<const Event> events() const { return {trace->events().data(), applied}; }

@@ -1,5 +1,5 @@
-// Replay navigation: next/previous event of a kind, touching a node or a lattice cell, step over
-// and step out of reroutes.
+// Replay navigation: next/previous event of a kind, touching a node or a lattice cell (through an
+// index of the events that name each node and cell), step over and step out of reroutes.
 #include <algorithm>
 
 #include "hyposcope/base/overloaded.hpp"
@@ -53,24 +53,48 @@ void forEachNodeNamed(const Event& e, F&& f) {
              e.payload);
 }
 
-bool touchesNode(const Event& e, ContextId context, NodeId node) {
-  bool hit = false;
-  forEachNodeNamed(e, [&](ContextId c, NodeId n) { hit = hit || (c == context && n == node); });
-  return hit;
+std::uint64_t nodeKey(ContextId c, NodeId n) { return (static_cast<std::uint64_t>(c) << 32) | n; }
+std::uint64_t cellKey(std::int32_t x, std::int32_t y) {
+  return (static_cast<std::uint64_t>(static_cast<std::uint32_t>(x)) << 32) | static_cast<std::uint32_t>(y);
 }
 
-bool touchesCell(const ReplayData& d, const Event& e, LatticeCell cell) {
-  if (const auto* g = std::get_if<EdgeGenerated>(&e.payload)) {
-    if (g->toState.x == cell.x && g->toState.y == cell.y) return true;
+void addOnce(std::vector<std::uint32_t>& v, std::uint32_t event) {
+  if (v.empty() || v.back() != event) v.push_back(event);
+}
+
+// Indexes the events folded since the last call.
+const TouchIndex& touchIndex(const ReplayData& d) {
+  TouchIndex& t = d.touches;
+  const auto events = d.events();
+  for (; t.indexed < events.size(); ++t.indexed) {
+    const Event& e = events[t.indexed];
+    const auto i = static_cast<std::uint32_t>(t.indexed);
+    if (const auto* g = std::get_if<EdgeGenerated>(&e.payload)) addOnce(t.byCell[cellKey(g->toState.x, g->toState.y)], i);
+    forEachNodeNamed(e, [&](ContextId c, NodeId n) {
+      addOnce(t.byNode[nodeKey(c, n)], i);
+      const ContextData* cd = d.contextData(c);
+      if (!cd || n >= cd->states.size() || !(cd->flags[n] & kFlagStateKnown)) return;
+      addOnce(t.byCell[cellKey(cd->states[n].x, cd->states[n].y)], i);
+    });
   }
-  bool hit = false;
-  forEachNodeNamed(e, [&](ContextId c, NodeId n) {
-    if (hit) return;
-    const ContextData* cd = d.contextData(c);
-    if (!cd || n >= cd->states.size() || !(cd->flags[n] & kFlagStateKnown)) return;
-    hit = cd->states[n].x == cell.x && cd->states[n].y == cell.y;
-  });
-  return hit;
+  return t;
+}
+
+// The first entry of `v` after `from` (forward) or before it.
+std::optional<std::uint64_t> neighbour(const std::vector<std::uint32_t>* v, std::uint64_t from, bool forward) {
+  if (!v) return std::nullopt;
+  if (forward) {
+    auto it = std::upper_bound(v->begin(), v->end(), from);
+    return it == v->end() ? std::nullopt : std::optional<std::uint64_t>(*it);
+  }
+  auto it = std::lower_bound(v->begin(), v->end(), from);
+  return it == v->begin() ? std::nullopt : std::optional<std::uint64_t>(*std::prev(it));
+}
+
+const std::vector<std::uint32_t>* find(const std::unordered_map<std::uint64_t, std::vector<std::uint32_t>>& m,
+                                       std::uint64_t key) {
+  auto it = m.find(key);
+  return it == m.end() ? nullptr : &it->second;
 }
 
 }  // namespace
@@ -92,35 +116,19 @@ std::optional<std::uint64_t> Replay::previousOfKind(std::uint64_t from, std::siz
 }
 
 std::optional<std::uint64_t> Replay::nextTouchingNode(std::uint64_t from, NodeId node, ContextId c) const {
-  const auto& ev = data_->events();
-  for (std::uint64_t i = from + 1; i < ev.size(); ++i) {
-    if (touchesNode(ev[i], c, node)) return i;
-  }
-  return std::nullopt;
+  return neighbour(find(touchIndex(*data_).byNode, nodeKey(c, node)), from, true);
 }
 
 std::optional<std::uint64_t> Replay::previousTouchingNode(std::uint64_t from, NodeId node, ContextId c) const {
-  const auto& ev = data_->events();
-  for (std::uint64_t i = std::min<std::uint64_t>(from, ev.size()); i-- > 0;) {
-    if (touchesNode(ev[i], c, node)) return i;
-  }
-  return std::nullopt;
+  return neighbour(find(touchIndex(*data_).byNode, nodeKey(c, node)), from, false);
 }
 
 std::optional<std::uint64_t> Replay::nextTouchingCell(std::uint64_t from, LatticeCell cell) const {
-  const auto& ev = data_->events();
-  for (std::uint64_t i = from + 1; i < ev.size(); ++i) {
-    if (touchesCell(*data_, ev[i], cell)) return i;
-  }
-  return std::nullopt;
+  return neighbour(find(touchIndex(*data_).byCell, cellKey(cell.x, cell.y)), from, true);
 }
 
 std::optional<std::uint64_t> Replay::previousTouchingCell(std::uint64_t from, LatticeCell cell) const {
-  const auto& ev = data_->events();
-  for (std::uint64_t i = std::min<std::uint64_t>(from, ev.size()); i-- > 0;) {
-    if (touchesCell(*data_, ev[i], cell)) return i;
-  }
-  return std::nullopt;
+  return neighbour(find(touchIndex(*data_).byCell, cellKey(cell.x, cell.y)), from, false);
 }
 
 std::optional<std::uint64_t> Replay::stepOver(std::uint64_t k) const {
