@@ -15,5 +15,7 @@ int runTrace(const Argv& args);  // trace info/export/bookmark(s)/state/diff FIL
 int runRender(const Argv& args);  // render TRACE --step K -o OUT
 int runFigure(const Argv& args);  // figure PROBLEM --modes ... -o OUT
 int runBench(const Argv& args);  // bench DATASET, bench merge DIR...
+int runView(const Argv& args);   // view [TRACE | PROBLEM]: runs hyposcope-viewer
+int runServe(const Argv& args);  // serve [--port N]: runs hyposcope-server
 
 }  // namespace hyposcope::cli

@@ -29,6 +29,8 @@ const Command kCommands[] = {
     {"trace", "inspect, replay and export trace files (info, state, diff, export)", hyposcope::cli::runTrace},
     {"render", "draw one trace step as PNG (off-screen OpenGL) or SVG", hyposcope::cli::runRender},
     {"figure", "plan a problem in several modes and draw the comparison figure", hyposcope::cli::runFigure},
+    {"view", "open a trace or a problem in the desktop debugger (hyposcope-viewer)", hyposcope::cli::runView},
+    {"serve", "run the HTTP inspection server and web inspector (hyposcope-server)", hyposcope::cli::runServe},
 };
 
 void printHelp(std::ostream& os) {
