@@ -6,7 +6,9 @@ foreach(src ${bench_sources})
   target_compile_definitions(${name} PRIVATE HYPOSCOPE_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
   set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bench)
 endforeach()
-# The renderer benchmark also needs the GL renderer (the only bench that does).
-if(TARGET bench_render)
-  target_link_libraries(bench_render PRIVATE hyposcope_render)
-endif()
+# The benchmarks that draw need the GL renderer.
+foreach(drawing bench_render bench_session)
+  if(TARGET ${drawing})
+    target_link_libraries(${drawing} PRIVATE hyposcope_render)
+  endif()
+endforeach()

@@ -231,7 +231,8 @@ int main(int argc, char** argv) {
   view.panels = {{{0}, ""}};
   Scene demo;
   const Timed build = medianMs(repeat, nullptr, [&] { demo = buildScene(state, source, view).value(); });
-  const std::size_t demoSegs = std::get<PolylineLayer>(demo.panels[0].findLayer("expansions")->content).segmentCount();
+  std::size_t demoSegs = 0;
+  for (const Layer* l : traceLayersOfKind(demo.panels[0], "expansions")) demoSegs += std::get<PolylineLayer>(l->content).segmentCount();
   std::size_t demoMarkers = 0;
   for (const Layer& l : demo.panels[0].layers)
     if (const auto* p = std::get_if<PointLayer>(&l.content)) demoMarkers += p->markers.size();

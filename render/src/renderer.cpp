@@ -271,6 +271,7 @@ Result<void> Renderer::draw(const Scene& scene, FramebufferSize size) {
   glClear(GL_COLOR_BUFFER_BIT);
   d.setFramebuffer(static_cast<float>(size.width), static_cast<float>(size.height));
   for (CachedTexture& t : d.textures) t.used = false;
+  for (CachedMask& m : d.masks) m.used = false;
   d.retireLineBuffers(scene);
 
   const auto layouts = layoutPanels(scene, size.width, size.height);
@@ -282,10 +283,17 @@ Result<void> Renderer::draw(const Scene& scene, FramebufferSize size) {
     const int y0 = static_cast<int>(std::floor(vp.y + 0.5)), y1 = static_cast<int>(std::floor(vp.y + vp.height + 0.5));
     glEnable(GL_SCISSOR_TEST);
     glScissor(x0, size.height - y1, std::max(0, x1 - x0), std::max(0, y1 - y0));
-    for (const Layer& layer : scene.panels[i].layers) {
-      if (!layer.visible) continue;
-      result = d.drawLayer(layer, layouts[i].transform);
-      if (!result) break;
+    const auto& layers = scene.panels[i].layers;
+    for (std::size_t k = 0; k < layers.size();) {
+      if (!layers[k].visible) {
+        ++k;
+      } else if (d.options.treeMasks && maskStyleOf(layers[k])) {
+        k = d.drawMaskRun(layers, k, layouts[i].transform, {x0, y0, x1, y1});
+      } else {
+        result = d.drawLayer(layers[k], layouts[i].transform);
+        if (!result) break;
+        ++k;
+      }
     }
     glDisable(GL_SCISSOR_TEST);
     if (result) d.drawOverlay(scene, scene.panels[i], layouts[i]);
@@ -301,6 +309,7 @@ Result<void> Renderer::draw(const Scene& scene, FramebufferSize size) {
   }
   for (const SpareBuffer& b : d.spareBuffers) glDeleteBuffers(1, &b.buffer);  // no memory kept idle
   d.spareBuffers.clear();
+  d.releaseUnusedMasks();
   for (std::size_t i = d.textures.size(); i-- > 0;) {
     if (d.textures[i].used) continue;
     glDeleteTextures(1, &d.textures[i].texture);

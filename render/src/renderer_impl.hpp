@@ -13,6 +13,7 @@
 
 #include "draw_lists.hpp"
 #include "gl.hpp"
+#include "hyposcope/render/coverage_mask.hpp"
 
 namespace hyposcope::render::detail {
 
@@ -43,6 +44,22 @@ struct CachedLines {
 struct SpareBuffer {
   GLuint buffer = 0;
   std::size_t bytes = 0;
+};
+
+// A coverage mask (coverage_mask.hpp) in a texture, for one run of tree or node layers. Kept
+// while the same layers are drawn with the same transform relative to the mask's pixels, so an
+// idle redraw, a hover or a step that left them alone costs no rasterisation.
+struct CachedMask {
+  std::vector<std::uint64_t> contentIds;
+  double scale = 0.0, offsetX = 0.0, offsetY = 0.0;  // the transform, relative to the mask's top-left
+  int width = 0, height = 0;
+  render::MaskStyle style;
+  GLuint texture = 0;
+  bool used = false;  // drawn in this frame
+  [[nodiscard]] bool sameAs(const CachedMask& o) const {
+    return contentIds == o.contentIds && scale == o.scale && offsetX == o.offsetX && offsetY == o.offsetY &&
+           width == o.width && height == o.height && style == o.style;
+  }
 };
 
 class Stopwatch {
@@ -85,7 +102,9 @@ inline void upload(GLuint vbo, const std::vector<T>& v) {
 namespace hyposcope::render {
 
 using detail::CachedLines;
+using detail::CachedMask;
 using detail::CachedTexture;
+using render::CoverageMask;
 using detail::SpareBuffer;
 
 struct Renderer::Impl {
@@ -104,6 +123,14 @@ struct Renderer::Impl {
   std::vector<CachedTexture> textures;
   std::vector<CachedLines> lineCache;
   std::vector<SpareBuffer> spareBuffers;
+  std::vector<CachedMask> masks;
+  struct SpareTexture {
+    GLuint texture = 0;
+    int width = 0, height = 0;
+  };
+  std::vector<SpareTexture> spareMaskTextures;  // of masks the last frame did not draw
+  CoverageMask coverageMask;         // scratch for building masks
+  std::vector<std::uint8_t> maskPixels;
   // Scratch arrays, reused across layers and frames.
   std::vector<SegmentRecord> segs;  // pixel-space overlay segments
   std::vector<SegmentRecord> segsTwice;  // the same, each record twice (the layout drawRecords reads)
@@ -122,6 +149,8 @@ struct Renderer::Impl {
     for (const CachedTexture& t : textures) glDeleteTextures(1, &t.texture);
     for (const CachedLines& c : lineCache) glDeleteBuffers(1, &c.buffer);
     for (const SpareBuffer& b : spareBuffers) glDeleteBuffers(1, &b.buffer);
+    for (const CachedMask& m : masks) glDeleteTextures(1, &m.texture);
+    for (const SpareTexture& s : spareMaskTextures) glDeleteTextures(1, &s.texture);
   }
 
   Result<void> init();
@@ -140,6 +169,11 @@ struct Renderer::Impl {
   void drawTriangles();
   void drawGlyphs();
   Result<void> drawLayer(const Layer& layer, const ViewTransform& t);
+  // Draws layers[first..] that form one run of layers of one MaskStyle through a coverage mask
+  // over the panel's pixels; returns the index after the run.
+  std::size_t drawMaskRun(const std::vector<Layer>& layers, std::size_t first, const ViewTransform& t,
+                          const std::array<int, 4>& rect);
+  void releaseUnusedMasks();
   void drawOverlay(const Scene& scene, const Panel& panel, const PanelLayout& pl);
   void drawLegend(const Scene& scene, const std::vector<PanelLayout>& panels);
 };

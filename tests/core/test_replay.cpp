@@ -448,5 +448,43 @@ TEST(Replay, StateJsonCarriesTheFieldsTheFrontEndsRead) {
   EXPECT_EQ(j["hypothesisStates"].size(), 2u);
 }
 
+// Each hypothesis's path as data: back-pointers from the start to where the reroute left, then
+// the reroute into the goal region; the JSON carries the same.
+TEST(Replay, HypothesisPathsRunFromTheStartIntoTheGoalRegion) {
+  std::size_t rerouted = 0;
+  for (std::uint64_t seed : {11u, 12u, 13u}) {
+    const Problem p = randomProblem(seed, 3);
+    const EngineRun run = runEngine(p, Mode::GEGRH);
+    Trace trace = traceOf(p, run.events);
+    Replay replay(trace);
+    auto s = replay.stateAt(trace.size() - 1).value();
+    const auto space = SearchSpace::build(p).value();
+    const auto j = stateToJson(s);
+    for (std::uint32_t h = 0; h < s.hypothesisCount(); ++h) {
+      const auto path = s.hypothesisPath(h);
+      if (!s.hypotheses()[h].evaluated) {
+        EXPECT_FALSE(path.has_value());
+        continue;
+      }
+      ASSERT_TRUE(path.has_value());
+      ASSERT_FALSE(path->prefix.empty());
+      EXPECT_EQ(path->prefix.front(), 0u) << "starts at the start node";
+      for (std::size_t i = 1; i < path->prefix.size(); ++i) EXPECT_EQ(s.node(path->prefix[i]).parent, path->prefix[i - 1]);
+      const auto& hj = j["hypothesisStates"][h]["path"];
+      EXPECT_EQ(hj["prefix"].size(), path->prefix.size());
+      EXPECT_EQ(hj["reroute"].size(), path->reroute.size());
+      EXPECT_EQ(hj["rerouted"], path->rerouted);
+      if (!path->rerouted) continue;
+      ++rerouted;
+      // The reroute leaves from the last prefix node and ends in the goal region.
+      const Pose2 from = space.pose(s.node(path->prefix.back()).state);
+      EXPECT_LT(std::hypot(path->reroute.front().x - from.x, path->reroute.front().y - from.y), 0.05);
+      EXPECT_LT(std::hypot(path->reroute.back().x - p.goal.x, path->reroute.back().y - p.goal.y),
+                p.goal.positionTolerance + 0.05);
+    }
+  }
+  EXPECT_GT(rerouted, 0u) << "the cases must include rerouted hypotheses";
+}
+
 }  // namespace
 }  // namespace hyposcope

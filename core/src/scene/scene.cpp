@@ -108,13 +108,11 @@ RgbaImage colorizeCostMap(const CostMap& map, const ColorMap& colorMap, float op
 
 // ---- Polylines --------------------------------------------------------------------------------
 
-namespace {
-// Content ids for PolylineLayer: unique per mutation in this process, 0 reserved for "empty".
-std::uint64_t nextContentId() {
+// Content ids: unique per mutation in this process, 0 reserved for "empty" or "unnamed".
+std::uint64_t newContentId() {
   static std::atomic<std::uint64_t> counter{0};
   return counter.fetch_add(1, std::memory_order_relaxed) + 1;
 }
-}  // namespace
 
 PolylineLayer::PolylineLayer(PolylineLayer&& other) noexcept
     : style(std::move(other.style)), data_(std::move(other.data_)), contentId_(std::exchange(other.contentId_, 0)) {}
@@ -146,7 +144,7 @@ void PolylineLayer::addPolyline(std::span<const Point2> points) {
     throw std::length_error("PolylineLayer: more than 2^32 points");
   }
   Storage& s = writable();
-  contentId_ = nextContentId();
+  contentId_ = newContentId();
   s.starts.push_back(static_cast<std::uint32_t>(s.points.size()));
   s.points.insert(s.points.end(), points.begin(), points.end());
   if (!s.colors.empty()) s.colors.push_back(style.color);

@@ -114,6 +114,9 @@ void TraceSceneBuilder::Impl::buildBlock(const TraceState& s, ContextId c, std::
   out.tree.style = c == 0 ? LineStyle{pal.expansions.withAlpha(150), view->expansionWidthPx, std::nullopt}
                           : LineStyle{pal.secondaryReroute.withAlpha(170), view->expansionWidthPx, std::nullopt};
   const bool tree = want(c == 0 ? "expansions" : "reroute_search");
+  out.open.contentId = newContentId();
+  out.revised.contentId = newContentId();
+  out.invalid.contentId = newContentId();
   const bool marks = c == 0 && (want("open") || want("revised") || want("invalid"));
   const std::size_t count = s.nodeCount(c);
   const std::size_t end = std::min<std::size_t>(count, (b + 1) * kSceneBlockNodes);

@@ -188,6 +188,21 @@ json stateToJson(const TraceState& s, const StateJsonOptions& options) {
       hj["rerouteFinished"] = h.rerouteFinished ? json(*h.rerouteFinished) : json(nullptr);
       hj["rerouteSucceeded"] = h.rerouteSucceeded;
       hj["cost"] = h.cost ? number(*h.cost) : json(nullptr);
+      // The hypothesis's path as data: main-search nodes, then the reroute's world poses.
+      if (const auto path = s.hypothesisPath(h)) {
+        json prefix = json::array(), states = json::array(), reroute = json::array();
+        for (NodeId n : path->prefix) {
+          prefix.push_back(n);
+          const ReplayNode node = s.node(n);
+          states.push_back(node.stateKnown ? stateJson(node.state) : json(nullptr));
+        }
+        for (const auto& q : path->reroute) reroute.push_back({q.x, q.y, q.heading, q.speed});
+        hj["path"] = {{"prefix", prefix},
+                      {"prefixStates", states},
+                      {"reroute", reroute},
+                      {"rerouted", path->rerouted},
+                      {"failed", path->failed}};
+      }
     }
     hyps.push_back(hj);
   }

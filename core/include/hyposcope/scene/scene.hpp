@@ -166,7 +166,14 @@ struct Marker {
 
 struct PointLayer {
   std::vector<Marker> markers;
+  // 0, or a name its builder gave these markers (newContentId()): two point layers with the same
+  // non-zero id hold the same markers, so a renderer may reuse what it made of them. Whoever
+  // changes the markers of a named layer must give it a new id (or 0).
+  std::uint64_t contentId = 0;
 };
+
+// A content id never given before in this process (PolylineLayer and PointLayer ids).
+[[nodiscard]] std::uint64_t newContentId();
 
 struct Polygon {
   std::vector<Point2> points;  // simple polygon, either winding, not closed explicitly
@@ -202,6 +209,7 @@ enum class LayerRole : std::uint8_t {
   Content,  // paths, markers, shapes: what a legend must not cover
   Map,      // a cost map under everything
   Tree,     // a search tree: it fills the map, so the legend placement ignores it
+  Nodes,    // many small markers of search nodes (OPEN, removed, invalid): content the legend avoids
 };
 
 struct Layer {

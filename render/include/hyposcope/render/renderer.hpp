@@ -41,6 +41,12 @@ enum class LineTechnique : std::uint8_t {
 
 struct RendererOptions {
   LineTechnique lines = LineTechnique::Auto;
+  // Search trees (polyline layers of LayerRole::Tree, solid, one colour, at most 2 px wide) and
+  // node markers (point layers of LayerRole::Nodes whose markers share one colour and a square or
+  // round shape at most 3 px across the radius) drawn through coverage masks computed on the CPU
+  // and cached, instead of as GL primitives: on a CPU rasteriser far cheaper for 10^5 of them
+  // (docs/session.md, "Frame cost"). false draws them as GL primitives like every other layer.
+  bool treeMasks = true;
 };
 
 // What the last draw() sent to the GPU (tests and benchmarks read it).
@@ -55,6 +61,11 @@ struct DrawStats {
   std::size_t lineBuffersReused = 0;  // polyline layers drawn from a buffer an earlier draw built
   std::size_t lineBuffersRecycled = 0;  // of those built: into the buffer of a layer that left
   double buildMs = 0.0;  // CPU time building segment records, markers, polygons and labels
+  std::size_t treeMasksBuilt = 0;   // tree masks rasterised in this draw
+  std::size_t treeMasksReused = 0;  // tree masks drawn from the texture an earlier draw made
+  std::size_t treeSegments = 0;     // segments rasterised into tree masks
+  std::size_t treeMarkers = 0;      // markers rasterised into node masks
+  double treeMaskMs = 0.0;          // CPU time rasterising tree masks
 };
 
 class Renderer {
