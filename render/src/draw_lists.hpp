@@ -45,8 +45,8 @@ inline constexpr float kCapJoin = 1000.0f;
 // the layer has them, else style.color (the renderer passes a constant then).
 //
 // Each record is written twice in a row (out[2k] == out[2k+1]): a wide GL line reads one per
-// vertex, without instancing, which llvmpipe draws faster (a million segments: 1.55 s of CPU
-// against 1.8-2.7 s instanced); the quad path reads every other record as an instance. out must
+// vertex, without instancing, which llvmpipe draws faster (docs/rendering.md); the quad path
+// reads every other record as an instance. out must
 // hold 2 * layer.segmentCount() records; returns how many segments were written (at most
 // segmentCount()).
 std::size_t writePolylineRecords(const PolylineLayer& layer, Point2 origin, SegmentRecord* out);

@@ -39,8 +39,7 @@ struct CachedLines {
 };
 
 // A buffer of a layer that left the scene, kept until the end of the frame for a new layer to
-// reuse: refilling existing storage costs no allocation, whereas with a fresh 72 MB buffer (a
-// million segments) a frame took ~200 ms longer on llvmpipe here (allocation, first touch).
+// reuse: refilling existing storage costs no allocation or first touch (docs/rendering.md).
 struct SpareBuffer {
   GLuint buffer = 0;
   std::size_t bytes = 0;

@@ -46,8 +46,8 @@ class RecordWriter {
     }
     *p_++ = static_cast<std::uint8_t>(v);
   }
-  // 32-bit fields (ids, masks, coordinates). A branch-free form (spread the 7-bit groups, one
-  // 8-byte store) measured slower here than this loop: 22 against 13 ns per event.
+  // 32-bit fields (ids, masks, coordinates). This loop beat a branch-free form (docs/trace_format.md,
+  // "Measurements behind the code").
   void varint32(std::uint32_t v) {
     while (v >= 0x80) {
       *p_++ = static_cast<std::uint8_t>(v | 0x80);
@@ -100,7 +100,7 @@ inline void putHeader(RecordWriter& w, const Event& event, std::uint8_t kindAndF
 // it is the record after a node_expanded or another edge of the same expansion, so the header is
 // the tag alone and `from` is left out; the verdict-dependent parts (`to`, the cost) are written
 // unconditionally and kept or not by the advance, which does not mispredict. Inline: the writer's
-// record() calls it directly (through two calls it measured 0.5-1% of planning time more).
+// record() calls it directly (two calls deep it cost measurably more: docs/trace_format.md).
 inline std::uint8_t* putEdge(std::uint8_t* out, const Event& event, const EdgeGenerated& p,
                              TraceRecordState& state) {
   const std::uint64_t cost = std::bit_cast<std::uint64_t>(p.cost);

@@ -47,9 +47,9 @@ struct TraceWriteOptions {
   // file (raw chunks are then padded with zeros to end there; compressed chunks close before their
   // raw payload passes chunkBytes, unpadded); 0: no size limit.
   std::size_t chunkBytes = kTraceDefaultChunkBytes;
-  // Compress chunks with zstd (each stored raw unless zstd is smaller). Off by default: zstd on the
-  // planning thread costs more than everything else the writer does (~40 ns an event against ~20),
-  // for files about 2.8x smaller (docs/trace_format.md, "Size").
+  // Compress chunks with zstd (each stored raw unless zstd is smaller). Off by default: on the
+  // planning thread zstd costs more than everything else the writer does, for files a few times
+  // smaller (docs/trace_format.md, "Size" and "Measurements behind the code").
   bool compress = false;
   int zstdLevel = 1;
 };

@@ -18,11 +18,10 @@ class TraceSink {
   virtual void finish() {}
 };
 
-// Keeps every event in memory. A search emits ~100 000 events per 30 ms, 88 bytes each, so what
-// recording costs is mostly the memory it touches: the first write to each fresh 4 KiB page is a
-// page fault (about 12 us on this project's VMs, which made recording in a fresh process cost more
-// than the search). So the store reserves a large capacity up front (untouched pages cost nothing)
-// and asks the kernel to back it with 2 MiB pages where it can, and it grows itself the same way.
+// Keeps every event in memory. What recording costs is mostly the memory it touches (first-touch
+// page faults: docs/trace_format.md, "Measurements behind the code"), so the store reserves a
+// large capacity up front (untouched pages cost nothing), asks the kernel to back it with 2 MiB
+// pages where it can, and grows itself the same way.
 class RecordingSink final : public TraceSink {
  public:
   RecordingSink();

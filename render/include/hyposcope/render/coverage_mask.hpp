@@ -1,9 +1,8 @@
 // GL-free: the renderer draws the masks it makes; tests check the coverage without a context.
 // Search trees and node markers rasterised on the CPU. A tree is ~10^5 thin segments of one
 // colour and OPEN ~10^4 small squares; on llvmpipe each GL primitive costs a setup and a fragment
-// shader over its footprint, ~1 us a segment here (docs/session.md, "Frame cost"), while the same
-// coverage computed on the CPU into a mask costs a fraction of that. The mask is drawn as one
-// textured quad.
+// shader over its footprint, while the same coverage computed on the CPU into a mask costs a
+// fraction of that (docs/rendering.md). The mask is drawn as one textured quad.
 //
 // Coverage follows the shaders: beside a segment a pixel gets the line shader's exact coverage of
 // the segment's strip (the same ink per unit length at every angle); past a segment's end, a

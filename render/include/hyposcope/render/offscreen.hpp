@@ -45,8 +45,7 @@ class EglContext {
 struct OffscreenOptions {
   // MSAA samples wanted; clamped to GL_MAX_SAMPLES; 0 or 1 = no MSAA. None by default: lines and
   // markers are antialiased in their fragment shaders, so MSAA only smooths polygon-fill and
-  // rotated-map edges, and on llvmpipe it triples the cost of a frame (per-sample blending and a
-  // resolve blit; bench_render --samples 4 measures it).
+  // rotated-map edges, at a large cost per frame on llvmpipe (docs/rendering.md).
   int samples = 0;
   RendererOptions renderer;
 };

@@ -31,8 +31,8 @@ struct GlInfo {
 };
 
 // How thick lines reach the rasteriser. Both give the same pixels (a fragment shader computes
-// each pixel's coverage); they differ in speed. On llvmpipe a wide GL line is one primitive where
-// a quad is two triangles, and costs about half as much.
+// each pixel's coverage); they differ in speed: on llvmpipe a wide GL line is one primitive where a
+// quad is two triangles (docs/rendering.md has the figures).
 enum class LineTechnique : std::uint8_t {
   Auto,       // wide GL lines when the context draws them that wide, quads otherwise
   WideLines,  // always wide GL lines (tests; wider than GlInfo::maxLineWidth they get clipped)
@@ -45,7 +45,7 @@ struct RendererOptions {
   // node markers (point layers of LayerRole::Nodes whose markers share one colour and a square or
   // round shape at most 3 px across the radius) drawn through coverage masks computed on the CPU
   // and cached, instead of as GL primitives: on a CPU rasteriser far cheaper for 10^5 of them
-  // (docs/session.md, "Frame cost"). false draws them as GL primitives like every other layer.
+  // (docs/rendering.md). false draws them as GL primitives like every other layer.
   bool treeMasks = true;
 };
 
