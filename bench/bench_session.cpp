@@ -5,7 +5,8 @@
 //   random  k -> any step                  full    a step built from nothing (a fresh builder,
 //                                                  so every layer is new to the renderer)
 // For each: p50 and p99 of scene update, of render (GL draw and raster, without readback), of
-// their sum, and the share of the renderer's line buffers that were reused from the frame before.
+// their sum, the share of the renderer's line buffers reused from the frame before, the share of
+// scene blocks rebuilt, and the CPU time and primitives of the coverage masks rasterised.
 // Usage: bench_session [--problem FILE] [--expansions N] [--steps N] [--size WxH]
 #include <algorithm>
 #include <chrono>
@@ -32,8 +33,8 @@ double pct(std::vector<double> v, double q) {
 }
 
 struct Series {
-  std::vector<double> scene, render, total;
-  std::size_t reused = 0, built = 0, blocksBuilt = 0, blocks = 0;
+  std::vector<double> scene, render, total, maskMs;
+  std::size_t reused = 0, built = 0, blocksBuilt = 0, blocks = 0, maskSegments = 0, maskMarkers = 0;
 };
 
 double msSince(std::chrono::steady_clock::time_point t0) {
@@ -118,19 +119,23 @@ int main(int argc, char** argv) {
       s.total.push_back(sceneMs + renderMs);
       s.reused += renderer->lastStats().lineBuffersReused;
       s.built += renderer->lastStats().lineBuffersBuilt;
+      s.maskMs.push_back(renderer->lastStats().treeMaskMs);
+      s.maskSegments += renderer->lastStats().treeSegments;
+      s.maskMarkers += renderer->lastStats().treeMarkers;
       const SceneUpdateStats& st = fresh ? scratch.stats() : session.sceneStats();
       s.blocksBuilt += st.blocksBuilt;
       s.blocks += st.blocks;
     }
     const double share = s.reused + s.built ? 100.0 * static_cast<double>(s.reused) / static_cast<double>(s.reused + s.built) : 0.0;
-    std::printf("%-7s %8.2f %8.2f %8.2f %8.2f %8.2f %8.2f %9.1f%% %9.1f%%\n", name, pct(s.scene, 0.5), pct(s.scene, 0.99),
-                pct(s.render, 0.5), pct(s.render, 0.99), pct(s.total, 0.5), pct(s.total, 0.99), share,
-                s.blocks ? 100.0 * static_cast<double>(s.blocksBuilt) / static_cast<double>(s.blocks) : 0.0);
+    std::printf("%-7s %8.2f %8.2f %8.2f %8.2f %8.2f %8.2f %9.1f%% %9.1f%% %8.2f %9zu %8zu\n", name, pct(s.scene, 0.5),
+                pct(s.scene, 0.99), pct(s.render, 0.5), pct(s.render, 0.99), pct(s.total, 0.5), pct(s.total, 0.99), share,
+                s.blocks ? 100.0 * static_cast<double>(s.blocksBuilt) / static_cast<double>(s.blocks) : 0.0,
+                pct(s.maskMs, 0.5), s.maskSegments / s.scene.size(), s.maskMarkers / s.scene.size());
     return s;
   };
   std::printf("\n%d steps each at %dx%d, ms:\n", steps, width, height);
-  std::printf("move    scene50  scene99 render50 render99  total50  total99  buffers   blocks\n");
-  std::printf("                                                             reused    rebuilt\n");
+  std::printf("move    scene50  scene99 render50 render99  total50  total99  buffers   blocks   mask50  segments  markers\n");
+  std::printf("                                                             reused    rebuilt   (CPU)   masked a frame\n");
   const Series next = measure("next", [&](std::uint64_t k, Rng&) { return k + 1 < n ? k + 1 : 0; }, false);
   const Series tenth = measure("tenth", [&](std::uint64_t k, Rng&) { return (k + n / 10) % n; }, false);
   const Series random = measure("random", [&](std::uint64_t, Rng& r) { return r.below(n); }, false);

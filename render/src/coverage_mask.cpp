@@ -145,7 +145,7 @@ void CoverageMask::rasteriseLine(const Polyline& l, int rowBegin, int rowEnd, st
   }
   for (int y = by0; y < by1; ++y) {
     const float* row = scratch.data() + static_cast<std::size_t>(y - by0) * static_cast<std::size_t>(bw) - bx0;
-    float* out = transmit_.data() + static_cast<std::size_t>(y) * static_cast<std::size_t>(w_);
+    float* out = transmit_ + static_cast<std::size_t>(y) * static_cast<std::size_t>(w_);
     for (int x = bx0; x < bx1; ++x) {
       if (row[x] > 0.0f) out[x] *= 1.0f - l.alpha * row[x];
     }
@@ -161,7 +161,7 @@ void CoverageMask::rasteriseDot(const Dot& d, int rowBegin, int rowEnd) {
   const int y1 = std::min(rowEnd, static_cast<int>(std::ceil(d.y + reach + 0.5f)));
   for (int y = y0; y < y1; ++y) {
     const float qy = static_cast<float>(y) + 0.5f - d.y;
-    float* out = transmit_.data() + static_cast<std::size_t>(y) * static_cast<std::size_t>(w_);
+    float* out = transmit_ + static_cast<std::size_t>(y) * static_cast<std::size_t>(w_);
     for (int x = x0; x < x1; ++x) {
       const float qx = static_cast<float>(x) + 0.5f - d.x;
       float sd = 0.0f;
@@ -178,29 +178,64 @@ void CoverageMask::rasteriseDot(const Dot& d, int rowBegin, int rowEnd) {
   }
 }
 
-void CoverageMask::rasterise(int rowBegin, int rowEnd, std::vector<float>& scratch) {
+void CoverageMask::rasteriseBand(int rowBegin, int rowEnd, std::vector<float>& scratch) {
   for (const Polyline& l : lines_) rasteriseLine(l, rowBegin, rowEnd, scratch);
   for (const Dot& d : markers_) rasteriseDot(d, rowBegin, rowEnd);
 }
 
-void CoverageMask::finish(Rgba color, std::vector<std::uint8_t>& rgba) {
-  transmit_.assign(static_cast<std::size_t>(w_) * static_cast<std::size_t>(h_), 1.0f);
+void CoverageMask::rasterise(std::vector<float>& transmit) {
+  transmit.resize(static_cast<std::size_t>(w_) * static_cast<std::size_t>(h_), 1.0f);
+  transmit_ = transmit.data();
   const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   const int bands = std::clamp(h_ / kMinBandRows, 1, std::min(cores, 8));
   scratch_.resize(static_cast<std::size_t>(bands));
   std::vector<std::thread> workers;
   for (int b = 1; b < bands; ++b) {
     workers.emplace_back(
-        [this, b, bands] { rasterise(h_ * b / bands, h_ * (b + 1) / bands, scratch_[static_cast<std::size_t>(b)]); });
+        [this, b, bands] { rasteriseBand(h_ * b / bands, h_ * (b + 1) / bands, scratch_[static_cast<std::size_t>(b)]); });
   }
-  rasterise(0, h_ / bands, scratch_[0]);
+  rasteriseBand(0, h_ / bands, scratch_[0]);
   for (auto& w : workers) w.join();
-  rgba.resize(transmit_.size() * 4);
-  for (std::size_t i = 0; i < transmit_.size(); ++i) {
-    rgba[4 * i] = color.r;
-    rgba[4 * i + 1] = color.g;
-    rgba[4 * i + 2] = color.b;
-    rgba[4 * i + 3] = static_cast<std::uint8_t>(std::lround(255.0f * (1.0f - transmit_[i])));
+  transmit_ = nullptr;
+}
+
+CoverageMask::Box CoverageMask::coveredBox(const std::vector<float>& transmit, int width) {
+  Box b{width, 0, 0, 0};
+  if (width <= 0) return {};
+  const int height = static_cast<int>(transmit.size() / static_cast<std::size_t>(width));
+  bool any = false;
+  for (int y = 0; y < height; ++y) {
+    const float* row = transmit.data() + static_cast<std::size_t>(y) * static_cast<std::size_t>(width);
+    int first = -1, last = -1;
+    for (int x = 0; x < width; ++x) {
+      if (row[x] < 1.0f) {
+        if (first < 0) first = x;
+        last = x;
+      }
+    }
+    if (first < 0) continue;
+    if (!any) b.y0 = y;
+    any = true;
+    b.y1 = y + 1;
+    b.x0 = std::min(b.x0, first);
+    b.x1 = std::max(b.x1, last + 1);
+  }
+  return any ? b : Box{};
+}
+
+void CoverageMask::toRgba(const std::vector<float>& transmit, int width, Box box, Rgba color,
+                          std::vector<std::uint8_t>& rgba) {
+  const int w = std::max(0, box.x1 - box.x0), h = std::max(0, box.y1 - box.y0);
+  rgba.resize(static_cast<std::size_t>(w) * static_cast<std::size_t>(h) * 4);
+  std::uint8_t* out = rgba.data();
+  for (int y = box.y0; y < box.y1; ++y) {
+    const float* row = transmit.data() + static_cast<std::size_t>(y) * static_cast<std::size_t>(width);
+    for (int x = box.x0; x < box.x1; ++x) {
+      *out++ = color.r;
+      *out++ = color.g;
+      *out++ = color.b;
+      *out++ = static_cast<std::uint8_t>(std::lround(255.0f * (1.0f - row[x])));
+    }
   }
 }
 

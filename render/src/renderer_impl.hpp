@@ -45,19 +45,24 @@ struct SpareBuffer {
   std::size_t bytes = 0;
 };
 
-// A coverage mask (coverage_mask.hpp) in a texture, for one run of tree or node layers. Kept
-// while the same layers are drawn with the same transform relative to the mask's pixels, so an
-// idle redraw, a hover or a step that left them alone costs no rasterisation.
+// A coverage mask (coverage_mask.hpp) in a texture, for one run of tree or node layers, drawn
+// with one transform relative to the mask's pixels. Reused whole while the same layers (by
+// content id) are drawn; when only some changed, the layers that stayed are kept rasterised as
+// `stable` and only the others are rasterised over it: stepping through a search changes the
+// newest block of nodes, so a step costs that block, not the whole tree (docs/rendering.md).
 struct CachedMask {
-  std::vector<std::uint64_t> contentIds;
+  std::vector<std::uint64_t> contentIds;  // the run's layers, in order, as last drawn
+  std::vector<std::uint64_t> stableIds;   // sorted: the layers rasterised into `stable`
+  std::vector<float> stable;              // their transmittance, one factor per pixel
   double scale = 0.0, offsetX = 0.0, offsetY = 0.0;  // the transform, relative to the mask's top-left
   int width = 0, height = 0;
   render::MaskStyle style;
+  render::CoverageMask::Box box;  // the covered part, in the mask's pixels: what the texture holds
   GLuint texture = 0;
   bool used = false;  // drawn in this frame
-  [[nodiscard]] bool sameAs(const CachedMask& o) const {
-    return contentIds == o.contentIds && scale == o.scale && offsetX == o.offsetX && offsetY == o.offsetY &&
-           width == o.width && height == o.height && style == o.style;
+  [[nodiscard]] bool sameView(const CachedMask& o) const {
+    return scale == o.scale && offsetX == o.offsetX && offsetY == o.offsetY && width == o.width &&
+           height == o.height && style == o.style;
   }
 };
 
@@ -130,6 +135,7 @@ struct Renderer::Impl {
   std::vector<SpareTexture> spareMaskTextures;  // of masks the last frame did not draw
   CoverageMask coverageMask;         // scratch for building masks
   std::vector<std::uint8_t> maskPixels;
+  std::vector<float> maskTransmit;
   // Scratch arrays, reused across layers and frames.
   std::vector<SegmentRecord> segs;  // pixel-space overlay segments
   std::vector<SegmentRecord> segsTwice;  // the same, each record twice (the layout drawRecords reads)

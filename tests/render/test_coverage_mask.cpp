@@ -24,6 +24,12 @@ double alphaSum(const std::vector<std::uint8_t>& rgba) {
 
 Layer treeLayer(PolylineLayer lines) { return {"tree", true, std::move(lines), LayerRole::Tree}; }
 
+void finish(CoverageMask& m, Rgba color, std::vector<std::uint8_t>& rgba) {
+  std::vector<float> transmit(static_cast<std::size_t>(m.width()) * static_cast<std::size_t>(m.height()), 1.0f);
+  m.rasterise(transmit);
+  CoverageMask::toRgba(transmit, m.width(), {0, 0, m.width(), m.height()}, color, rgba);
+}
+
 TEST(CoverageMask, ALineInksItsWidthPerUnitLengthAtEveryAngle) {
   for (double angle : {0.0, 0.3, std::numbers::pi / 4, 1.1, std::numbers::pi / 2}) {
     PolylineLayer l;
@@ -36,7 +42,7 @@ TEST(CoverageMask, ALineInksItsWidthPerUnitLengthAtEveryAngle) {
     m.begin(0, 0, 64, 64);
     m.add(treeLayer(l), kUnit);
     std::vector<std::uint8_t> rgba;
-    m.finish({0, 0, 0, 255}, rgba);
+    finish(m, {0, 0, 0, 255}, rgba);
     // An opaque 1-px line of length 40: 40 of ink along it, and its two round caps
     // (cones of radius 1: pi / 3 together), at every angle.
     EXPECT_NEAR(alphaSum(rgba), 40.0 + std::numbers::pi / 3, 0.15) << "angle " << angle;
@@ -53,7 +59,7 @@ TEST(CoverageMask, JointsOfAPolylineAddNoDarkerDots) {
   m.begin(0, 0, 64, 64);
   m.add(treeLayer(l), kUnit);
   std::vector<std::uint8_t> rgba;
-  m.finish({0, 0, 0, 255}, rgba);
+  finish(m, {0, 0, 0, 255}, rgba);
   int maxAlpha = 0;
   for (std::size_t i = 3; i < rgba.size(); i += 4) maxAlpha = std::max<int>(maxAlpha, rgba[i]);
   EXPECT_LE(maxAlpha, 129);
@@ -62,7 +68,7 @@ TEST(CoverageMask, JointsOfAPolylineAddNoDarkerDots) {
   l.addPolyline(pts);
   m.begin(0, 0, 64, 64);
   m.add(treeLayer(l), kUnit);
-  m.finish({0, 0, 0, 255}, rgba);
+  finish(m, {0, 0, 0, 255}, rgba);
   maxAlpha = 0;
   for (std::size_t i = 3; i < rgba.size(); i += 4) maxAlpha = std::max<int>(maxAlpha, rgba[i]);
   EXPECT_NEAR(maxAlpha, 255 * (1 - 0.5 * 0.5), 2);
@@ -76,10 +82,31 @@ TEST(CoverageMask, MarkersCoverTheirArea) {
     m.begin(0, 0, 64, 64);
     m.add({"nodes", true, p, LayerRole::Nodes}, kUnit);
     std::vector<std::uint8_t> rgba;
-    m.finish({0, 0, 255, 255}, rgba);
+    finish(m, {0, 0, 255, 255}, rgba);
     const double area = shape == MarkerShape::Square ? 25.0 : std::numbers::pi * 2.5 * 2.5;
     EXPECT_NEAR(alphaSum(rgba), area, 0.08 * area) << static_cast<int>(shape);
   }
+}
+
+TEST(CoverageMask, TheCoveredBoxHoldsEveryCoveredPixel) {
+  std::vector<float> transmit(64 * 64, 1.0f);
+  EXPECT_TRUE(CoverageMask::coveredBox(transmit, 64).empty());
+  PointLayer p;
+  p.markers = {{{20.5, 40.5}, 1.5f, {0, 0, 255, 255}, MarkerShape::Square}};
+  CoverageMask m;
+  m.begin(0, 0, 64, 64);
+  m.add({"nodes", true, p, LayerRole::Nodes}, kUnit);
+  m.rasterise(transmit);
+  const auto box = CoverageMask::coveredBox(transmit, 64);
+  // The square spans x 19..22 and y (64 - 40.5) +- 1.5 = 22..25 (its edges antialiased).
+  EXPECT_EQ(box.x0, 19);
+  EXPECT_EQ(box.x1, 22);
+  EXPECT_EQ(box.y0, 22);
+  EXPECT_EQ(box.y1, 25);
+  std::vector<std::uint8_t> rgba;
+  CoverageMask::toRgba(transmit, 64, box, {0, 0, 255, 255}, rgba);
+  EXPECT_EQ(rgba.size(), 3u * 3u * 4u);
+  EXPECT_NEAR(alphaSum(rgba), 9.0, 0.05) << "the whole marker is inside the box";
 }
 
 TEST(CoverageMask, OnlyTreesAndUniformSmallNodeMarkersQualify) {
@@ -182,6 +209,42 @@ TEST(CoverageMaskRender, MasksAreReusedUntilWhatTheyDrawChanges) {
   scene.panels[0].region = Bounds2{5, 5, 40, 25};
   (void)r->render(scene, 640, 400).value();
   EXPECT_EQ(r->lastStats().treeMasksBuilt, 2u);
+}
+
+// Stepping through a search changes its newest block of nodes: after one rebuild, only the block
+// that keeps changing is rasterised again, over the others kept from before, and the picture is
+// the one a fresh renderer draws.
+TEST(CoverageMaskRender, AChangingBlockIsRasterisedAloneOverTheRest) {
+  auto r = OffscreenRenderer::create();
+  auto fresh = OffscreenRenderer::create();
+  if (!r || !fresh) GTEST_SKIP() << "EGL/OpenGL unavailable";
+  Scene scene = denseScene(newContentId());
+  PolylineLayer& old = std::get<PolylineLayer>(scene.panels[0].layers[0].content);
+  PolylineLayer block = old;  // a second block of the tree, drawn after the first
+  scene.panels[0].layers.insert(scene.panels[0].layers.begin() + 1, {"tree/b1", true, block, LayerRole::Tree});
+  auto grow = [&](int k) {
+    auto& b = std::get<PolylineLayer>(scene.panels[0].layers[1].content);
+    b.addSegment({1.0 + k, 2.0}, {3.0 + k, 4.0 + k});  // a new content id
+    return b.segmentCount();
+  };
+  (void)r->render(scene, 640, 400).value();
+  const std::size_t all = r->lastStats().treeSegments;
+  grow(1);
+  (void)r->render(scene, 640, 400).value();  // rebuilds once, keeping b0 as the stable part
+  for (int k = 2; k < 5; ++k) {
+    const std::size_t b1 = grow(k);
+    const RgbaImage a = r->render(scene, 640, 400).value();
+    EXPECT_EQ(r->lastStats().treeSegments, b1) << "only the changed block, step " << k;
+    EXPECT_LT(b1, all);
+    const RgbaImage b = fresh->render(scene, 640, 400).value();
+    std::size_t differing = 0;
+    for (std::size_t i = 0; i < a.pixels.size(); ++i) differing += std::abs(a.pixels[i] - b.pixels[i]) > 1;
+    EXPECT_EQ(differing, 0u) << "step " << k;
+  }
+  // The stable block changes too: everything is rasterised again.
+  std::get<PolylineLayer>(scene.panels[0].layers[0].content).addSegment({5, 5}, {6, 6});
+  (void)r->render(scene, 640, 400).value();
+  EXPECT_GT(r->lastStats().treeSegments, all);
 }
 
 }  // namespace

@@ -38,9 +38,20 @@ class CoverageMask {
   void begin(int x0, int y0, int x1, int y1);
   // Adds the layer's primitives drawn with t (world to framebuffer pixels).
   void add(const Layer& layer, const ViewTransform& t);
-  // Rasterises what was added (in horizontal bands, one thread each) and writes the mask as
-  // straight-alpha RGBA in `color`, top row first.
-  void finish(Rgba color, std::vector<std::uint8_t>& rgba);
+  // Rasterises what was added (in horizontal bands, one thread each) into `transmit`: width() x
+  // height() factors, top row first, each multiplied by prod(1 - a * coverage) of its pixel (start
+  // from all ones for an empty mask, or from another mask's to draw over it).
+  void rasterise(std::vector<float>& transmit);
+  // The covered part of `transmit` (a mask `width` pixels wide): the smallest rectangle
+  // [x0, x1) x [y0, y1) holding every pixel with some coverage; empty (x0 == x1) when none has.
+  struct Box {
+    int x0 = 0, y0 = 0, x1 = 0, y1 = 0;
+    [[nodiscard]] bool empty() const { return x0 >= x1 || y0 >= y1; }
+  };
+  [[nodiscard]] static Box coveredBox(const std::vector<float>& transmit, int width);
+  // That rectangle of `transmit` as straight-alpha RGBA in `color` (alpha = 1 - transmit), top
+  // row first.
+  static void toRgba(const std::vector<float>& transmit, int width, Box box, Rgba color, std::vector<std::uint8_t>& rgba);
 
   [[nodiscard]] int width() const { return w_; }
   [[nodiscard]] int height() const { return h_; }
@@ -57,11 +68,11 @@ class CoverageMask {
     float x = 0, y = 0, radius = 1, alpha = 1;
     bool round = false;
   };
-  void rasterise(int rowBegin, int rowEnd, std::vector<float>& scratch);
+  void rasteriseBand(int rowBegin, int rowEnd, std::vector<float>& scratch);
   void rasteriseLine(const Polyline& l, int rowBegin, int rowEnd, std::vector<float>& scratch);
   void rasteriseDot(const Dot& d, int rowBegin, int rowEnd);
   int x0_ = 0, y0_ = 0, w_ = 0, h_ = 0;
-  std::vector<float> transmit_;  // per pixel: prod(1 - a * coverage)
+  float* transmit_ = nullptr;  // the buffer rasterise() works on
   std::vector<float> pts_;       // every polyline's points in mask pixels (x, y pairs)
   std::vector<Polyline> lines_;
   std::vector<Dot> markers_;
