@@ -112,7 +112,7 @@ void printInfo(const Trace& t) {
   std::cout << "finish reason:   " << (reason ? std::string(finishReasonName(*reason)) : std::string("-")) << "\n";
   std::cout << "counts:\n";
   for (std::size_t k = 0; k < kEventKindCount; ++k) {
-    std::cout << "  " << pad(std::string(kEventKindNames[k]), 24) << t.count(k) << "\n";
+    std::cout << "  " << pad(std::string(kEventKindNames[k]), 24) << t.count(static_cast<EventKind>(k)) << "\n";
   }
   std::cout << "contexts:        " << t.contexts().size() << "\n";
   for (const auto& c : t.contexts()) {

@@ -79,7 +79,7 @@ TEST_F(TraceStateCli, DiffNamesBothModesAndTheirSolutions) {
   EXPECT_EQ(j["b"]["mode"], "gegrh");
   auto a = Trace::load(path("sh.hpstrace"));
   ASSERT_TRUE(a.ok());
-  EXPECT_EQ(j["a"]["expansions"], a->count(2));
+  EXPECT_EQ(j["a"]["expansions"], a->count(EventKind::NodeExpanded));
   EXPECT_FALSE(j["a"]["solution"].is_null());
   const CliRun text = cli("trace diff " + path("sh.hpstrace") + " " + path("gegrh.hpstrace"));
   ASSERT_EQ(text.code, 0);

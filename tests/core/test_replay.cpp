@@ -114,7 +114,7 @@ TEST(Replay, FinalStateEqualsTheEnginesForEveryMode) {
         EXPECT_DOUBLE_EQ(s->bestSolution()->primaryDuration, run.result.pathDuration) << what;
       }
       EXPECT_EQ(s->contextStack(), std::vector<ContextId>{0});
-      revisions += static_cast<int>(trace.count(10));
+      revisions += static_cast<int>(trace.count(EventKind::GraphRevised));
       for (const auto& n : run.nodes) incons += n.status == search::NodeStatus::Incons;
     }
   }
@@ -188,7 +188,7 @@ TEST(Replay, InsideARerouteTheSubSearchIsOnTheStack) {
   const EngineRun run = runEngine(p, Mode::GEH);
   const Trace trace = traceOf(p, run.events);
   Replay replay(trace);
-  const auto started = replay.nextOfKind(0, 7);  // reroute_started
+  const auto started = replay.nextOfKind(0, EventKind::RerouteStarted);
   ASSERT_TRUE(started.has_value()) << "this problem must reroute";
   const auto& rs = std::get<RerouteStarted>(trace.at(*started).payload);
   auto s = replay.stateAt(*started);
@@ -238,14 +238,14 @@ TEST(Replay, HypothesisStatesFollowTheGoalEvaluation) {
   const EngineRun run = runEngine(p, Mode::GEH);
   const Trace trace = traceOf(p, run.events);
   Replay replay(trace);
-  const auto updated = replay.nextOfKind(0, 9);  // goal_edge_cost_updated
+  const auto updated = replay.nextOfKind(0, EventKind::GoalEdgeCostUpdated);
   ASSERT_TRUE(updated.has_value());
   const auto& gu = std::get<GoalEdgeCostUpdated>(trace.at(*updated).payload);
   auto s = replay.stateAt(*updated);
   ASSERT_TRUE(s.ok());
   ASSERT_EQ(s->hypotheses().size(), 3u);
   std::set<std::uint32_t> diverged;
-  for (std::uint64_t i = *replay.previousOfKind(*updated, 5); i < *updated; ++i) {  // from its goal_reached
+  for (std::uint64_t i = *replay.previousOfKind(*updated, EventKind::GoalReached); i < *updated; ++i) {  // from its goal_reached
     if (const auto* d = std::get_if<DivergenceFound>(&trace.at(i).payload)) diverged.insert(d->hypothesis);
   }
   for (const HypothesisState& h : s->hypotheses()) {
@@ -284,8 +284,8 @@ TEST(Replay, NavigationAgreesWithAScanOfTheEvents) {
       for (std::uint64_t i = from; i-- > 0 && !prev;) {
         if (ev[i].payload.index() == kind) prev = i;
       }
-      EXPECT_EQ(replay.nextOfKind(from, kind), next) << kEventKindNames[kind] << " from " << from;
-      EXPECT_EQ(replay.previousOfKind(from, kind), prev) << kEventKindNames[kind] << " from " << from;
+      EXPECT_EQ(replay.nextOfKind(from, static_cast<EventKind>(kind)), next) << kEventKindNames[kind] << " from " << from;
+      EXPECT_EQ(replay.previousOfKind(from, static_cast<EventKind>(kind)), prev) << kEventKindNames[kind] << " from " << from;
     }
   }
   // touching a node: every hit names it, nothing between names it

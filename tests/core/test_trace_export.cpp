@@ -67,7 +67,7 @@ TEST(TraceExport, JsonDocumentHasMetadataSummaryAndEvents) {
   EXPECT_EQ(doc["format"], "hyposcope-trace-json");
   EXPECT_EQ(doc["metadata"]["problem"]["name"], "export");
   EXPECT_EQ(doc["summary"]["events"], t.size());
-  EXPECT_EQ(doc["summary"]["counts"]["edge_generated"], t.count(3));
+  EXPECT_EQ(doc["summary"]["counts"]["edge_generated"], t.count(EventKind::EdgeGenerated));
   EXPECT_EQ(doc["summary"]["finishReason"], "time_limit");
   ASSERT_EQ(doc["events"].size(), t.size());
   EXPECT_EQ(doc["events"][0]["kind"], "search_started");
@@ -100,8 +100,8 @@ TEST(TraceExport, ChromeTraceHasATrackPerContext) {
   for (const auto& c : t.contexts()) {
     EXPECT_TRUE(spanTids.count(static_cast<int>(c.id) + 1)) << "no span on the track of context " << c.id;
   }
-  EXPECT_EQ(iterations, static_cast<int>(t.count(1)));
-  EXPECT_EQ(phases["i"], static_cast<int>(t.count(5) + t.count(6) + t.count(9) + t.count(10) + t.count(11) + 1));
+  EXPECT_EQ(iterations, static_cast<int>(t.count(EventKind::IterationStarted)));
+  EXPECT_EQ(phases["i"], static_cast<int>(t.count(EventKind::GoalReached) + t.count(EventKind::DivergenceFound) + t.count(EventKind::GoalEdgeCostUpdated) + t.count(EventKind::GraphRevised) + t.count(EventKind::SolutionImproved) + 1));
   EXPECT_GT(phases["C"], 1);
 }
 
@@ -128,7 +128,7 @@ TEST(TraceCli, InfoPrintsTheSummary) {
   EXPECT_NE(text.out.find("format version:  " + std::to_string(kTraceFormatVersion)), std::string::npos) << text.out;
   EXPECT_NE(text.out.find("problem:         export"), std::string::npos) << text.out;
   EXPECT_NE(text.out.find("recovered:       no"), std::string::npos) << text.out;
-  EXPECT_NE(text.out.find("edge_generated          " + std::to_string(t.count(3))), std::string::npos) << text.out;
+  EXPECT_NE(text.out.find("edge_generated          " + std::to_string(t.count(EventKind::EdgeGenerated))), std::string::npos) << text.out;
   const CliRun j = cli("trace info --json " + path.string());
   ASSERT_EQ(j.code, 0);
   const json s = json::parse(j.out);
@@ -152,7 +152,7 @@ TEST(TraceCli, ExportsEachFormat) {
     EXPECT_TRUE(j["kind"] == "solution_improved" || j["kind"] == "goal_reached");
     ++n;
   }
-  EXPECT_EQ(n, t.count(5) + t.count(11));
+  EXPECT_EQ(n, t.count(EventKind::GoalReached) + t.count(EventKind::SolutionImproved));
   const CliRun doc = cli("trace export " + path.string() + " --format json --from 10 --to 20");
   ASSERT_EQ(doc.code, 0);
   EXPECT_EQ(json::parse(doc.out)["events"].size(), 10u);

@@ -324,7 +324,7 @@ TEST(Trace, SummariesFromALiveStream) {
   std::uint64_t sum = 0;
   for (auto c : t.kindCounts()) sum += c;
   EXPECT_EQ(sum, events.size());
-  EXPECT_GT(t.count(3), t.count(2));  // more edges than expansions
+  EXPECT_GT(t.count(EventKind::EdgeGenerated), t.count(EventKind::NodeExpanded));  // more edges than expansions
   ASSERT_GT(t.contexts().size(), 2u);
   EXPECT_EQ(t.contexts()[0].id, 0u);
   EXPECT_EQ(t.contexts()[0].end, events.size());

@@ -198,7 +198,7 @@ TEST(TraceScene, IncrementalUpdatesEqualAFreshBuild) {
   auto source = std::make_shared<const SceneSource>(SceneSource::fromProblem(pl.problem).value());
   TraceSceneBuilder builder(source);
   const std::uint64_t n = pl.trace.size();
-  const std::uint64_t revision = replay.nextOfKind(0, kindIndex(EventKind::GraphRevised)).value_or(n / 2);
+  const std::uint64_t revision = replay.nextOfKind(0, EventKind::GraphRevised).value_or(n / 2);
   std::vector<std::uint64_t> steps;
   for (std::uint64_t k = revision - 40; k < revision + 40 && k < n; ++k) steps.push_back(k);  // single steps
   for (std::uint64_t k : {n - 1, n / 3, n / 3 + 1, n / 3 - 1, 5ul, n / 2, n - 2, 0ul}) steps.push_back(k);

@@ -244,10 +244,10 @@ std::shared_ptr<const SceneSource> DebugSession::sceneSource() const { return im
 Result<TraceState> DebugSession::stateAt(std::uint64_t k) const { return impl_->replay->stateAt(k); }
 
 std::optional<std::uint64_t> DebugSession::next(EventKind kind, std::uint64_t from) const {
-  return impl_->replay->nextOfKind(from, kindIndex(kind));
+  return impl_->replay->nextOfKind(from, kind);
 }
 std::optional<std::uint64_t> DebugSession::previous(EventKind kind, std::uint64_t from) const {
-  return impl_->replay->previousOfKind(from, kindIndex(kind));
+  return impl_->replay->previousOfKind(from, kind);
 }
 std::optional<std::uint64_t> DebugSession::stepOver(std::uint64_t k) const { return impl_->replay->stepOver(k); }
 std::optional<std::uint64_t> DebugSession::stepOut(std::uint64_t k) const { return impl_->replay->stepOut(k); }

@@ -99,17 +99,17 @@ const std::vector<std::uint32_t>* find(const std::unordered_map<std::uint64_t, s
 
 }  // namespace
 
-std::optional<std::uint64_t> Replay::nextOfKind(std::uint64_t from, std::size_t kind) const {
-  if (kind >= data_->byKind.size()) return std::nullopt;
-  const auto& v = data_->byKind[kind];
+std::optional<std::uint64_t> Replay::nextOfKind(std::uint64_t from, EventKind kind) const {
+  if (kindIndex(kind) >= data_->byKind.size()) return std::nullopt;
+  const auto& v = data_->byKind[kindIndex(kind)];
   auto it = std::upper_bound(v.begin(), v.end(), from);
   if (it == v.end()) return std::nullopt;
   return *it;
 }
 
-std::optional<std::uint64_t> Replay::previousOfKind(std::uint64_t from, std::size_t kind) const {
-  if (kind >= data_->byKind.size()) return std::nullopt;
-  const auto& v = data_->byKind[kind];
+std::optional<std::uint64_t> Replay::previousOfKind(std::uint64_t from, EventKind kind) const {
+  if (kindIndex(kind) >= data_->byKind.size()) return std::nullopt;
+  const auto& v = data_->byKind[kindIndex(kind)];
   auto it = std::lower_bound(v.begin(), v.end(), from);
   if (it == v.begin()) return std::nullopt;
   return *std::prev(it);

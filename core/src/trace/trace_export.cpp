@@ -66,7 +66,7 @@ json traceToJson(const Trace& trace, const TraceExportFilter& filter) {
 json traceSummaryJson(const Trace& trace) {
   const TraceOrigin& o = trace.origin();
   json counts = json::object();
-  for (std::size_t k = 0; k < kEventKindCount; ++k) counts[std::string(kEventKindNames[k])] = trace.count(k);
+  for (std::size_t k = 0; k < kEventKindCount; ++k) counts[std::string(kEventKindNames[k])] = trace.count(static_cast<EventKind>(k));
   json contexts = json::array();
   for (const auto& c : trace.contexts()) contexts.push_back(contextJson(c));
   json bookmarks = json::array();

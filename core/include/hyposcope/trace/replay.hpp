@@ -182,8 +182,8 @@ class Replay {
   [[nodiscard]] Result<TraceState> stateAt(std::uint64_t k) const;
 
   // Navigation. Each returns an event index, or nullopt when there is none.
-  [[nodiscard]] std::optional<std::uint64_t> nextOfKind(std::uint64_t from, std::size_t kind) const;  // > from
-  [[nodiscard]] std::optional<std::uint64_t> previousOfKind(std::uint64_t from, std::size_t kind) const;  // < from
+  [[nodiscard]] std::optional<std::uint64_t> nextOfKind(std::uint64_t from, EventKind kind) const;      // > from
+  [[nodiscard]] std::optional<std::uint64_t> previousOfKind(std::uint64_t from, EventKind kind) const;  // < from
   [[nodiscard]] std::optional<std::uint64_t> nextTouchingNode(std::uint64_t from, NodeId node, ContextId c = 0) const;
   [[nodiscard]] std::optional<std::uint64_t> previousTouchingNode(std::uint64_t from, NodeId node,
                                                                   ContextId c = 0) const;

@@ -67,7 +67,7 @@ class Trace {
   [[nodiscard]] const TraceOrigin& origin() const { return origin_; }
 
   [[nodiscard]] const std::array<std::uint64_t, kEventKindCount>& kindCounts() const { return kindCounts_; }
-  [[nodiscard]] std::uint64_t count(std::size_t kindIndex) const { return kindCounts_.at(kindIndex); }
+  [[nodiscard]] std::uint64_t count(EventKind kind) const { return kindCounts_.at(kindIndex(kind)); }
   // Main search first, then reroute contexts in order of their RerouteStarted.
   [[nodiscard]] const std::vector<TraceContext>& contexts() const { return contexts_; }
   [[nodiscard]] const TraceContext* context(ContextId id) const;
