@@ -1,4 +1,4 @@
-// DebugSession: the one object every front end holds (DESIGN.md, "the debugging session"). It is
+// DebugSession: the one object every front end holds (docs/session.md). It is
 // opened from a trace file, from an in-memory trace, or from a problem it plans in a worker
 // thread; it owns the trace, its replay and the problem the trace was planned on, and answers the
 // state at any step, navigation, bookmarks, the scene of a step and picking.

@@ -1,4 +1,4 @@
-// The closed set of search events (DESIGN.md, "Events"). Events are a std::variant: visit them
+// The closed set of search events (docs/trace_format.md). Events are a std::variant: visit them
 // with a visitor that handles every alternative and has no catch-all, so adding a kind fails to
 // compile wherever it is not handled. Adding a kind also bumps kTraceFormatVersion.
 #pragma once

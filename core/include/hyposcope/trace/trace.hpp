@@ -1,8 +1,9 @@
-// Trace: the one data model of a planning run (STYLE.md, "Tracy"). It holds the metadata and every
-// event in memory, with the summaries every front end asks for (counts per kind, search contexts,
-// duration, final solution). One constructor per source: live from a RecordingSink's events, or a
-// trace file. The viewer, the renderer, the server, the CLI and the tests all read this API; replay
-// (the search state at step k) is built on top of it in its own file.
+// Trace: the one data model of a planning run, like a profiler's one capture file
+// (docs/trace_format.md). It holds the metadata and every event in memory, with the summaries
+// every front end asks for (counts per kind, search contexts, duration, final solution).
+// One constructor per source: live from a RecordingSink's events, or a trace file. The viewer,
+// the renderer, the server, the CLI and the tests all read this API; replay (the search state
+// at step k) is built on top of it in its own file.
 #pragma once
 
 #include <array>
