@@ -14,6 +14,13 @@ option(HYPOSCOPE_BUILD_BENCH "Build the benchmarks under bench/" ON)
 
 add_compile_options(-Wall -Wextra -Wpedantic)
 
+# Sanitizer builds (make test-sanitize, make test-tsan): "address,undefined" or "thread".
+set(HYPOSCOPE_SANITIZE "" CACHE STRING "Sanitizers to build with: address,undefined | thread | empty")
+if(HYPOSCOPE_SANITIZE)
+  add_compile_options(-fsanitize=${HYPOSCOPE_SANITIZE} -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=${HYPOSCOPE_SANITIZE})
+endif()
+
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(PNG REQUIRED)

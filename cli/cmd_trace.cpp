@@ -222,7 +222,7 @@ int runBookmark(const Argv& argv) {
   if (used != step.size() || step.empty() || step[0] == '-') {
     return usageError("trace bookmark", "STEP must be an event index, got '" + step + "'");
   }
-  auto session = DebugSession::openFile(a.positional()[0], {.findProblem = false});
+  auto session = DebugSession::openFile(a.positional()[0], {.problem = std::nullopt, .follow = false, .findProblem = false});
   if (!session) return fail("bookmark", session.error());
   if (auto r = session->setBookmark(a.positional()[1], index); !r) return fail("bookmark", r.error());
   return 0;
@@ -263,7 +263,7 @@ int runState(const Argv& argv) {
   if (!a.ok()) return usageError("trace state", a.error());
   if (step && *step < 0) return usageError("trace state", "--step must be >= 0");
   if (open && *open < 0) return usageError("trace state", "--open must be >= 0");
-  auto session = DebugSession::openFile(a.positional()[0], {.findProblem = false});
+  auto session = DebugSession::openFile(a.positional()[0], {.problem = std::nullopt, .follow = false, .findProblem = false});
   if (!session) return fail("state", session.error());
   const Trace& trace = session->trace();
   if (trace.origin().recovered) std::cerr << "hyposcope trace state: note: " << trace.origin().recoveryMessage << "\n";

@@ -10,12 +10,24 @@ else()
   set(HYPOSCOPE_YAML_CPP yaml-cpp)
 endif()
 
+# Text in pictures: DejaVu Sans (fonts-dejavu-core) set with FreeType (libfreetype-dev). The font
+# file is embedded by core/src/scene/font_data.cpp, so its path matters only at build time.
+find_package(Freetype REQUIRED)
+find_file(HYPOSCOPE_FONT_FILE DejaVuSans.ttf PATHS /usr/share/fonts/truetype/dejavu NO_DEFAULT_PATH)
+if(NOT HYPOSCOPE_FONT_FILE)
+  message(FATAL_ERROR "DejaVuSans.ttf not found: install fonts-dejavu-core (tools/install-deps.sh does)")
+endif()
+
 file(GLOB_RECURSE HYPOSCOPE_CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 add_library(hyposcope_core STATIC ${HYPOSCOPE_CORE_SOURCES})
 target_include_directories(hyposcope_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
                                           PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(hyposcope_core PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json
-                                     PRIVATE PNG::PNG PkgConfig::ZSTD Threads::Threads ${HYPOSCOPE_YAML_CPP})
+                                     PRIVATE PNG::PNG PkgConfig::ZSTD Threads::Threads ${HYPOSCOPE_YAML_CPP}
+                                             Freetype::Freetype)
+set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/src/scene/font_data.cpp PROPERTIES
+  COMPILE_DEFINITIONS HYPOSCOPE_FONT_FILE="${HYPOSCOPE_FONT_FILE}"
+  OBJECT_DEPENDS ${HYPOSCOPE_FONT_FILE})
 target_compile_definitions(hyposcope_core PRIVATE
   HYPOSCOPE_VERSION="${PROJECT_VERSION}"
   HYPOSCOPE_BUILD_TYPE="${CMAKE_BUILD_TYPE}")

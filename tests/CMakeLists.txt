@@ -10,8 +10,10 @@ function(hyposcope_add_test_dir dir)
     set(target ${dir}_${name})
     add_executable(${target} ${src})
     target_link_libraries(${target} PRIVATE hyposcope_core ${ARGN} GTest::gtest GTest::gtest_main Threads::Threads)
-    # Tests may include core/src internals (the search engine pieces) to check them directly.
-    target_include_directories(${target} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_SOURCE_DIR}/core/src)
+    # Tests may include core/src and render/src internals (the search engine pieces, the glyph
+    # atlas) to check them directly.
+    target_include_directories(${target} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_SOURCE_DIR}/core/src
+                                                 ${CMAKE_SOURCE_DIR}/render/src)
     target_compile_definitions(${target} PRIVATE
       HYPOSCOPE_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
       HYPOSCOPE_BINARY_DIR="${CMAKE_BINARY_DIR}"

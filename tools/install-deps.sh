@@ -8,7 +8,7 @@ packages=(
   build-essential cmake pkg-config git
   libeigen3-dev nlohmann-json3-dev
   libpng-dev zlib1g-dev libzstd-dev
-  libyaml-cpp-dev
+  libyaml-cpp-dev libfreetype-dev fonts-dejavu-core
   libimgui-dev libglfw3-dev
   libegl-dev libgl-dev libegl-mesa0 libgl1-mesa-dri
   libcpp-httplib-dev

@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 
-#include "font5x7.hpp"
 #include "hyposcope/render/geometry.hpp"
 
 namespace hyposcope::render {
@@ -125,23 +124,6 @@ void appendRectOutline(const PixelRect& r, float widthPx, Rgba color, std::vecto
   appendSegment(b, c, widthPx, color, out);
   appendSegment(c, d, widthPx, color, out);
   appendSegment(d, a, widthPx, color, out);
-}
-
-void appendText(const std::string& text, std::array<double, 2> topLeft, float sizePx, Rgba color,
-                std::vector<GlyphInstance>& out) {
-  const int s = textScale(sizePx);
-  // Snap to whole pixels so the bitmap font stays crisp.
-  const float x = std::round(static_cast<float>(topLeft[0]));
-  const float y = std::round(static_cast<float>(topLeft[1]));
-  for (std::size_t i = 0; i < text.size(); ++i) {
-    if (text[i] == ' ') continue;
-    out.push_back({x + static_cast<float>(i * kGlyphCellW * s), y, static_cast<float>(s),
-                   static_cast<float>(glyphIndex(text[i])), rgba8(color)});
-  }
-}
-
-void appendLabels(const TextLayer& layer, const ViewTransform& t, std::vector<GlyphInstance>& out) {
-  for (const TextLabel& l : layer.labels) appendText(l.text, labelTopLeft(l, t), l.sizePx, l.color, out);
 }
 
 std::array<TexVertex, 6> imageQuad(const CostMap& m, const ViewTransform& t) {

@@ -73,12 +73,11 @@ struct TriVertex {
 static_assert(sizeof(TriVertex) == 12);
 
 struct GlyphInstance {
-  float x, y;    // top-left of the glyph cell
-  float scale;   // integer magnification
-  float glyph;   // glyph index in the atlas
+  float x, y, width, height;  // screen rectangle, whole pixels
+  float u, v;                 // atlas texel at its top-left
   Rgba8 color;
 };
-static_assert(sizeof(GlyphInstance) == 20);
+static_assert(sizeof(GlyphInstance) == 28);
 
 struct TexVertex {
   float x, y, u, v;
@@ -91,9 +90,6 @@ void appendPolygonFills(const PolygonLayer& layer, const ViewTransform& t, std::
 void appendPolygonOutlines(const PolygonLayer& layer, const ViewTransform& t, std::vector<SegmentRecord>& out);
 void appendRect(const PixelRect& r, Rgba color, std::vector<TriVertex>& out);
 void appendRectOutline(const PixelRect& r, float widthPx, Rgba color, std::vector<SegmentRecord>& out);
-void appendText(const std::string& text, std::array<double, 2> topLeft, float sizePx, Rgba color,
-                std::vector<GlyphInstance>& out);
-void appendLabels(const TextLayer& layer, const ViewTransform& t, std::vector<GlyphInstance>& out);
 // The map's textured quad: two triangles, uv (0, 0) at the image's top-left (map row height-1).
 [[nodiscard]] std::array<TexVertex, 6> imageQuad(const CostMap& map, const ViewTransform& t);
 

@@ -10,7 +10,6 @@
 #include <vector>
 
 #include "draw_lists.hpp"
-#include "font5x7.hpp"
 #include "gl.hpp"
 #include "shaders.hpp"
 
@@ -117,17 +116,45 @@ void Renderer::Impl::drawTriangles() {
   tris.clear();
 }
 
+Renderer::Impl::TextBatch& Renderer::Impl::textBatch(float sizePx) {
+  const int px = fontMetrics(sizePx).sizePx;
+  for (const auto& b : text)
+    if (b->atlas.metrics().sizePx == px) return *b;
+  auto b = std::make_unique<TextBatch>(TextBatch{GlyphAtlas(static_cast<float>(px)), 0, {}});
+  glGenTextures(1, &b->texture);
+  glBindTexture(GL_TEXTURE_2D, b->texture);
+  glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+  glTexImage2D(GL_TEXTURE_2D, 0, GL_R8, b->atlas.width(), b->atlas.height(), 0, GL_RED, GL_UNSIGNED_BYTE,
+               b->atlas.pixels().data());
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+  text.push_back(std::move(b));
+  return *text.back();
+}
+
+void Renderer::Impl::appendText(std::string_view utf8, std::array<double, 2> topLeft, float sizePx, Rgba color) {
+  TextBatch& batch = textBatch(sizePx);
+  placed.clear();
+  batch.atlas.place(utf8, topLeft, placed);
+  const Rgba8 c = rgba8(color);
+  for (const PlacedGlyph& g : placed)
+    batch.glyphs.push_back({static_cast<float>(g.x), static_cast<float>(g.y), static_cast<float>(g.width),
+                            static_cast<float>(g.height), static_cast<float>(g.u), static_cast<float>(g.v), c});
+}
+
 void Renderer::Impl::drawGlyphs() {
-  if (glyphs.empty()) return;
-  glUseProgram(glyphProg);
-  glActiveTexture(GL_TEXTURE0);
-  glBindTexture(GL_TEXTURE_2D, fontTexture);
-  glUniform1i(glyphAtlas, 0);
-  glBindVertexArray(glyphVao);
-  upload(glyphVbo, glyphs);
-  glDrawArraysInstanced(GL_TRIANGLE_STRIP, 0, 4, static_cast<GLsizei>(glyphs.size()));
-  stats.glyphs += glyphs.size();
-  glyphs.clear();
+  for (const auto& batch : text) {
+    if (batch->glyphs.empty()) continue;
+    glUseProgram(glyphProg);
+    glActiveTexture(GL_TEXTURE0);
+    glBindTexture(GL_TEXTURE_2D, batch->texture);
+    glUniform1i(glyphAtlas, 0);
+    glBindVertexArray(glyphVao);
+    upload(glyphVbo, batch->glyphs);
+    glDrawArraysInstanced(GL_TRIANGLE_STRIP, 0, 4, static_cast<GLsizei>(batch->glyphs.size()));
+    stats.glyphs += batch->glyphs.size();
+    batch->glyphs.clear();
+  }
 }
 
 Result<void> Renderer::Impl::drawLayer(const Layer& layer, const ViewTransform& t) {
@@ -175,7 +202,8 @@ Result<void> Renderer::Impl::drawLayer(const Layer& layer, const ViewTransform& 
                  },
                  [&](const TextLayer& l) {
                    const Stopwatch build;
-                   appendLabels(l, t, glyphs);
+                   for (const TextLabel& label : l.labels)
+                     appendText(label.text, labelTopLeft(label, t), label.sizePx, label.color);
                    stats.buildMs += build.ms();
                    drawGlyphs();
                  },
@@ -191,7 +219,7 @@ void Renderer::Impl::drawOverlay(const Scene& scene, const Panel& panel, const P
     const double w = textWidthPx(panel.title, scene.layout.textPx);
     appendText(panel.title,
                {pl.title.x + (pl.title.width - w) / 2, pl.title.y + (pl.title.height - textHeightPx(scene.layout.textPx)) / 2},
-               scene.layout.textPx, kBlack, glyphs);
+               scene.layout.textPx, kBlack);
   }
   if (panel.scaleBar) {
     const ScaleBarLayout sb = scaleBarLayout(pl, scene.layout.textPx);
@@ -200,7 +228,7 @@ void Renderer::Impl::drawOverlay(const Scene& scene, const Panel& panel, const P
     appendSegment({sb.from[0], sb.from[1] - 4}, sb.from, 2.0f, kBlack, segs);
     appendSegment(sb.from, sb.to, 2.0f, kBlack, segs);
     appendSegment(sb.to, {sb.to[0], sb.to[1] - 4}, 2.0f, kBlack, segs);
-    appendText(sb.label, sb.labelTopLeft, scene.layout.textPx, kBlack, glyphs);
+    appendText(sb.label, sb.labelTopLeft, scene.layout.textPx, kBlack);
   }
   drawSegments(nullptr);
   drawGlyphs();
@@ -231,7 +259,7 @@ void Renderer::Impl::drawLegend(const Scene& scene, const std::vector<PanelLayou
         appendRectOutline(sw, 1.0f, kBorder, segs);
         break;
     }
-    appendText(e.label, lay->rows[i].textTopLeft, scene.layout.textPx, {0, 0, 0, 255}, glyphs);
+    appendText(e.label, lay->rows[i].textTopLeft, scene.layout.textPx, {0, 0, 0, 255});
   }
   drawTriangles();
   drawSegments(nullptr);

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "draw_lists.hpp"
+#include "glyph_atlas.hpp"
 #include "gl.hpp"
 #include "hyposcope/render/coverage_mask.hpp"
 
@@ -123,7 +124,6 @@ struct Renderer::Impl {
   GLuint lineVao = 0, markerVao = 0, triVao = 0, imageVao = 0, glyphVao = 0;
   GLuint markerCorners = 0, glyphCorners = 0;
   GLuint lineVbo = 0, markerVbo = 0, triVbo = 0, imageVbo = 0, glyphVbo = 0;
-  GLuint fontTexture = 0;
   std::vector<CachedTexture> textures;
   std::vector<CachedLines> lineCache;
   std::vector<SpareBuffer> spareBuffers;
@@ -141,7 +141,14 @@ struct Renderer::Impl {
   std::vector<SegmentRecord> segsTwice;  // the same, each record twice (the layout drawRecords reads)
   std::vector<MarkerInstance> markers;
   std::vector<TriVertex> tris;
-  std::vector<GlyphInstance> glyphs;
+  // Text, one batch per font size: its atlas, the atlas's texture and the glyphs waiting to draw.
+  struct TextBatch {
+    GlyphAtlas atlas;
+    GLuint texture = 0;
+    std::vector<GlyphInstance> glyphs;
+  };
+  std::vector<std::unique_ptr<TextBatch>> text;
+  std::vector<PlacedGlyph> placed;  // scratch
 
   ~Impl() {
     for (GLuint p : {lineProg, lineQuadProg, markerProg, triProg, imageProg, glyphProg})
@@ -150,7 +157,7 @@ struct Renderer::Impl {
     glDeleteVertexArrays(5, vaos);
     const GLuint bufs[] = {markerCorners, glyphCorners, lineVbo, markerVbo, triVbo, imageVbo, glyphVbo};
     glDeleteBuffers(7, bufs);
-    if (fontTexture) glDeleteTextures(1, &fontTexture);
+    for (const auto& b : text) glDeleteTextures(1, &b->texture);
     for (const CachedTexture& t : textures) glDeleteTextures(1, &t.texture);
     for (const CachedLines& c : lineCache) glDeleteBuffers(1, &c.buffer);
     for (const SpareBuffer& b : spareBuffers) glDeleteBuffers(1, &b.buffer);
@@ -172,6 +179,8 @@ struct Renderer::Impl {
   void drawSegments(const Dash* dash);
   void drawMarkers();
   void drawTriangles();
+  TextBatch& textBatch(float sizePx);
+  void appendText(std::string_view utf8, std::array<double, 2> topLeft, float sizePx, Rgba color);
   void drawGlyphs();
   Result<void> drawLayer(const Layer& layer, const ViewTransform& t);
   // Draws layers[first..] that form one run of layers of one MaskStyle through a coverage mask

@@ -6,7 +6,6 @@
 #include <cstdint>
 #include <vector>
 
-#include "font5x7.hpp"
 #include "renderer_impl.hpp"
 #include "shaders.hpp"
 
@@ -94,16 +93,9 @@ Result<void> Renderer::Impl::init() {
   floatAttrib(0, 2, 0, 0, false);
   glBindBuffer(GL_ARRAY_BUFFER, glyphVbo);
   floatAttrib(1, 4, sizeof(GlyphInstance), 0, true);
-  colorAttrib(2, sizeof(GlyphInstance), offsetof(GlyphInstance, color), true);
+  floatAttrib(2, 2, sizeof(GlyphInstance), offsetof(GlyphInstance, u), true);
+  colorAttrib(3, sizeof(GlyphInstance), offsetof(GlyphInstance, color), true);
   glBindVertexArray(0);
-
-  const std::vector<std::uint8_t> atlas = buildFontAtlas();
-  glGenTextures(1, &fontTexture);
-  glBindTexture(GL_TEXTURE_2D, fontTexture);
-  glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
-  glTexImage2D(GL_TEXTURE_2D, 0, GL_R8, kGlyphCount * kGlyphCellW, kGlyphCellH, 0, GL_RED, GL_UNSIGNED_BYTE, atlas.data());
-  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
-  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
 
   if (const GLenum e = glGetError(); e != GL_NO_ERROR) {
     return makeError(ErrorKind::Unsupported, "renderer setup failed: " + glErrorName(e));

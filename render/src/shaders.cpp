@@ -206,29 +206,27 @@ void main() { fragColor = texture(uImage, vUv); }
 
 const char* const kGlyphVs = "#version 330 core\n" HS_PIXEL_TO_NDC R"(
 layout(location = 0) in vec2 aCorner;  // 0..1
-layout(location = 1) in vec4 aGlyph;   // x, y, scale, glyph index
-layout(location = 2) in vec4 aColor;
-out vec2 vCell;  // position inside the 6x8 cell in font texels
-flat out int vGlyph;
+layout(location = 1) in vec4 aRect;    // x, y, width, height in pixels
+layout(location = 2) in vec2 aUv;      // atlas texel at the top-left
+layout(location = 3) in vec4 aColor;
+out vec2 vTexel;
 flat out vec4 vColor;
 void main() {
-  vCell = aCorner * vec2(6.0, 8.0);
-  vGlyph = int(aGlyph.w + 0.5);
+  vTexel = aUv + aCorner * aRect.zw;
   vColor = aColor;
-  gl_Position = toNdc(aGlyph.xy + vCell * aGlyph.z);
+  gl_Position = toNdc(aRect.xy + aCorner * aRect.zw);
 }
 )";
 
 const char* const kGlyphFs = R"(#version 330 core
 uniform sampler2D uAtlas;
-in vec2 vCell;
-flat in int vGlyph;
+in vec2 vTexel;
 flat in vec4 vColor;
 out vec4 fragColor;
 void main() {
-  ivec2 t = ivec2(clamp(floor(vCell), vec2(0.0), vec2(5.0, 7.0)));
-  if (texelFetch(uAtlas, ivec2(vGlyph * 6 + t.x, t.y), 0).r < 0.5) discard;
-  fragColor = vColor;
+  // Quads sit on whole pixels, so each fragment reads exactly one texel of coverage.
+  float coverage = texelFetch(uAtlas, ivec2(floor(vTexel)), 0).r;
+  fragColor = vec4(vColor.rgb, vColor.a * coverage);
 }
 )";
 

@@ -134,12 +134,16 @@ TEST(Breakpoints, EveryKindHitsWhereAScanOfTheEventsDoes) {
         for (std::uint64_t k = from + 1; k < n && !want; ++k) if (condition(s, eps, b, k)) want = k;
         const auto got = findBreakpoint(s, from, std::span(&b, 1), true);
         ASSERT_EQ(got.has_value(), want.has_value()) << modeName(mode) << " " << describe(b) << " from " << from;
-        if (got) EXPECT_EQ(got->event, *want) << modeName(mode) << " " << describe(b) << " from " << from;
+        if (got) {
+          EXPECT_EQ(got->event, *want) << modeName(mode) << " " << describe(b) << " from " << from;
+        }
         std::optional<std::uint64_t> back;
         for (std::uint64_t k = from; k-- > 0 && !back;) if (condition(s, eps, b, k)) back = k;
         const auto gotBack = findBreakpoint(s, from, std::span(&b, 1), false);
         ASSERT_EQ(gotBack.has_value(), back.has_value()) << modeName(mode) << " " << describe(b) << " back from " << from;
-        if (gotBack) EXPECT_EQ(gotBack->event, *back) << modeName(mode) << " " << describe(b) << " back from " << from;
+        if (gotBack) {
+          EXPECT_EQ(gotBack->event, *back) << modeName(mode) << " " << describe(b) << " back from " << from;
+        }
         found += got.has_value();
       }
     }
@@ -149,11 +153,15 @@ TEST(Breakpoints, EveryKindHitsWhereAScanOfTheEventsDoes) {
     const auto first = findBreakpoint(s, 0, many);
     ASSERT_TRUE(first.has_value());
     for (const Breakpoint& b : all) {
-      if (auto one = findBreakpoint(s, 0, std::span(&b, 1))) EXPECT_LE(first->event, one->event);
+      if (auto one = findBreakpoint(s, 0, std::span(&b, 1))) {
+        EXPECT_LE(first->event, one->event);
+      }
     }
     many[first->breakpoint].enabled = false;
     const auto second = findBreakpoint(s, 0, many);
-    if (second) EXPECT_NE(second->breakpoint, first->breakpoint);
+    if (second) {
+      EXPECT_NE(second->breakpoint, first->breakpoint);
+    }
   }
 }
 

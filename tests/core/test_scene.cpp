@@ -346,13 +346,16 @@ TEST(Scene, LabelAlignment) {
   TextLabel lab;
   lab.anchor = {50, 50};  // pixel (50, 50)
   lab.text = "abcd";
-  lab.sizePx = 8;  // scale 1: 24 px wide, 8 px high
+  lab.sizePx = 8;
+  const double w = textWidthPx("abcd", 8), h = textHeightPx(8);
+  ASSERT_GT(w, 0.0);
+  // Left-aligned from the anchor, centred vertically on it.
   EXPECT_DOUBLE_EQ(labelTopLeft(lab, t)[0], 50.0);
-  EXPECT_DOUBLE_EQ(labelTopLeft(lab, t)[1], 46.0);
+  EXPECT_DOUBLE_EQ(labelTopLeft(lab, t)[1], 50.0 - h / 2);
   lab.align = TextAlign::Center;
-  EXPECT_DOUBLE_EQ(labelTopLeft(lab, t)[0], 38.0);
+  EXPECT_DOUBLE_EQ(labelTopLeft(lab, t)[0], 50.0 - w / 2);
   lab.align = TextAlign::Right;
-  EXPECT_DOUBLE_EQ(labelTopLeft(lab, t)[0], 26.0);
+  EXPECT_DOUBLE_EQ(labelTopLeft(lab, t)[0], 50.0 - w);
 }
 
 }  // namespace

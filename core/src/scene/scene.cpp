@@ -357,14 +357,6 @@ ScaleBarLayout scaleBarLayout(const PanelLayout& panel, float textPx) {
   return s;
 }
 
-int textScale(float sizePx) { return std::max(1, static_cast<int>(std::lround(sizePx / 8.0f))); }
-
-double textWidthPx(const std::string& text, float sizePx) {
-  return static_cast<double>(text.size()) * 6.0 * textScale(sizePx);
-}
-
-double textHeightPx(float sizePx) { return 8.0 * textScale(sizePx); }
-
 namespace {
 // Points of the panel's visible lines and markers (a marker counts once per pixel of its radius,
 // so covering the start or goal weighs like covering a stretch of path) inside `box`.

@@ -96,11 +96,12 @@ void paint(SvgOut& o, std::string_view attr, Rgba c) {
 
 void writeText(SvgOut& o, std::array<double, 2> topLeft, const std::string& text, float sizePx, Rgba color,
                std::string_view cls) {
-  const double h = textHeightPx(sizePx);
-  o << "<text class=\"" << cls << "\" x=\"" << topLeft[0] << "\" y=\"" << topLeft[1] + 0.8 * h
-    << "\" font-family=\"DejaVu Sans Mono, monospace\" font-size=\"" << h << "\"";
+  // The same face and em size as the GL renderer's atlas, on the same baseline.
+  const FontMetrics m = fontMetrics(sizePx);
+  o << "<text class=\"" << cls << "\" x=\"" << topLeft[0] << "\" y=\"" << topLeft[1] + m.ascentPx
+    << "\" font-family=\"" << kFontFamily << ", sans-serif\" font-size=\"" << m.sizePx << "\"";
   paint(o, "fill", color);
-  o << ">" << escapeXml(text) << "</text>\n";
+  o << ">" << escapeXml(displayText(text)) << "</text>\n";
 }
 
 Result<void> writeImage(SvgOut& o, const ImageLayer& l, const ViewTransform& t, bool embed) {

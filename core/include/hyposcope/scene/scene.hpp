@@ -8,6 +8,8 @@
 // covers [i, i+1) x [j, j+1), so its centre is (i + 0.5, j + 0.5).
 #pragma once
 
+#include "hyposcope/scene/font.hpp"
+
 #include <array>
 #include <cstddef>
 #include <cstdint>
@@ -190,9 +192,9 @@ enum class TextAlign : std::uint8_t { Left, Center, Right };
 
 struct TextLabel {
   Point2 anchor;          // world position
-  std::string text;       // printable ASCII is drawn by the GL font; SVG takes any UTF-8
+  std::string text;       // UTF-8; what fontCharset() lacks is drawn as '?' (font.hpp)
   Rgba color{0, 0, 0, 255};
-  float sizePx = 12.0f;   // cap height + descender, roughly the SVG font-size
+  float sizePx = 12.0f;   // em size in pixels, the SVG font-size
   TextAlign align = TextAlign::Left;
   float offsetXPx = 0.0f;  // pixel offset from the anchor (y down)
   float offsetYPx = 0.0f;
@@ -331,10 +333,7 @@ inline constexpr Rgba kScaleBarBoxColor{255, 255, 255, 220};  // white, semi-opa
 // Bottom-left of the viewport, about a fifth of its width; textPx sizes the label (and the box).
 [[nodiscard]] ScaleBarLayout scaleBarLayout(const PanelLayout& panel, float textPx = 12.0f);
 
-// Built-in 5x7 font metrics (the GL font; the SVG writer uses the same boxes for placement).
-[[nodiscard]] int textScale(float sizePx);  // integer magnification of the 6x8 glyph cell
-[[nodiscard]] double textWidthPx(const std::string& text, float sizePx);
-[[nodiscard]] double textHeightPx(float sizePx);
+// Text is measured with the pictures' one typeface: textWidthPx/textHeightPx in font.hpp.
 
 struct LegendRowLayout {
   PixelRect swatch;

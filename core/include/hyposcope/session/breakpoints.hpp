@@ -29,12 +29,12 @@ struct Breakpoint {
   double value = 0.0;
   bool enabled = true;
 
-  [[nodiscard]] static Breakpoint onKind(EventKind k) { return {Type::Kind, k}; }
-  [[nodiscard]] static Breakpoint onNode(NodeId n, ContextId c = 0) { return {Type::Node, {}, n, c}; }
+  [[nodiscard]] static Breakpoint onKind(EventKind k) { return {Type::Kind, k, 0, 0, {}, 0.0}; }
+  [[nodiscard]] static Breakpoint onNode(NodeId n, ContextId c = 0) { return {Type::Node, {}, n, c, {}, 0.0}; }
   [[nodiscard]] static Breakpoint onCell(LatticeCell cell) { return {Type::Cell, {}, 0, 0, cell}; }
   [[nodiscard]] static Breakpoint fAbove(double f) { return {Type::FAbove, {}, 0, 0, {}, f}; }
   [[nodiscard]] static Breakpoint epsilonBelow(double e) { return {Type::EpsilonBelow, {}, 0, 0, {}, e}; }
-  [[nodiscard]] static Breakpoint rerouteFailed() { return {Type::RerouteFailed}; }
+  [[nodiscard]] static Breakpoint rerouteFailed() { return {Type::RerouteFailed, {}, 0, 0, {}, 0.0}; }
 };
 
 // "kind graph_revised", "node 412 in context 0", "cell (3, -7)", "f > 25", "epsilon < 1.5",
