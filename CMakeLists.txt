@@ -28,6 +28,7 @@ find_package(Threads REQUIRED)
 add_subdirectory(core)
 add_subdirectory(render)
 add_subdirectory(cli)
+add_subdirectory(server)
 
 if(HYPOSCOPE_BUILD_TESTS)
   enable_testing()

@@ -1,0 +1,11 @@
+# hyposcope_server: the HTTP inspection server's handlers, workers and stores, as a library the
+# tests run in process; hyposcope-server: the executable `hyposcope serve` runs (cli/cmd_front.cpp).
+# cpp-httplib is Debian's libcpp-httplib-dev: a compiled library with its pkg-config flags (it was
+# built with OpenSSL, zlib and brotli support, so the header must see the same definitions).
+pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET GLOBAL cpp-httplib)
+
+file(GLOB HYPOSCOPE_SERVER_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
+add_library(hyposcope_server STATIC ${HYPOSCOPE_SERVER_SOURCES})
+target_include_directories(hyposcope_server PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
+                                            PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_link_libraries(hyposcope_server PUBLIC hyposcope_core PRIVATE hyposcope_render PkgConfig::HTTPLIB Threads::Threads)
