@@ -9,3 +9,9 @@ add_library(hyposcope_server STATIC ${HYPOSCOPE_SERVER_SOURCES})
 target_include_directories(hyposcope_server PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
                                             PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(hyposcope_server PUBLIC hyposcope_core PRIVATE hyposcope_render PkgConfig::HTTPLIB Threads::Threads)
+# The web inspector is served from the source tree: it has no build step.
+target_compile_definitions(hyposcope_server PRIVATE HYPOSCOPE_WEB_DIR="${CMAKE_SOURCE_DIR}/web")
+
+add_executable(hyposcope-server ${CMAKE_CURRENT_SOURCE_DIR}/main.cpp)
+target_link_libraries(hyposcope-server PRIVATE hyposcope_server)
+set_target_properties(hyposcope-server PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
