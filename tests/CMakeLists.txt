@@ -24,6 +24,12 @@ endfunction()
 
 hyposcope_add_test_dir(core)
 hyposcope_add_test_dir(render hyposcope_render)
+hyposcope_add_test_dir(server hyposcope_server hyposcope_render PkgConfig::HTTPLIB)
+# The signal tests start the real executable.
+foreach(t IN ITEMS server_test_server_signals)
+  target_compile_definitions(${t} PRIVATE HYPOSCOPE_SERVER="$<TARGET_FILE:hyposcope-server>")
+  add_dependencies(${t} hyposcope-server)
+endforeach()
 
 # core/ stays pure: no GL, GLFW, EGL, ImGui or HTTP header may be included under core/.
 add_test(NAME core_purity
@@ -32,3 +38,4 @@ add_test(NAME core_purity
 add_test(NAME core_purity_detects_violation
          COMMAND ${CMAKE_COMMAND} -DSCAN_DIR=${CMAKE_CURRENT_SOURCE_DIR}/data/purity_violation -P ${CMAKE_SOURCE_DIR}/cmake/CheckCorePurity.cmake)
 set_tests_properties(core_purity_detects_violation PROPERTIES WILL_FAIL TRUE)
+
