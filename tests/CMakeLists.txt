@@ -39,3 +39,8 @@ add_test(NAME core_purity_detects_violation
          COMMAND ${CMAKE_COMMAND} -DSCAN_DIR=${CMAKE_CURRENT_SOURCE_DIR}/data/purity_violation -P ${CMAKE_SOURCE_DIR}/cmake/CheckCorePurity.cmake)
 set_tests_properties(core_purity_detects_violation PROPERTIES WILL_FAIL TRUE)
 
+# The web inspector in headless Chromium (tests/web/run.sh: npm ci, a server on a free port).
+add_test(NAME web_inspector
+         COMMAND ${CMAKE_SOURCE_DIR}/tests/web/run.sh $<TARGET_FILE:hyposcope-server> ${CMAKE_SOURCE_DIR}
+                 ${CMAKE_BINARY_DIR}/tests/web-output)
+set_tests_properties(web_inspector PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600)

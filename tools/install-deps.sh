@@ -13,7 +13,12 @@ packages=(
   libegl-dev libgl-dev libegl-mesa0 libgl1-mesa-dri
   libcpp-httplib-dev
   googletest libgtest-dev libgmock-dev libbenchmark-dev
+  chromium nodejs
 )
+# The web inspector's end-to-end tests need npm too. A Node.js from elsewhere (NodeSource)
+# bundles its own npm, which Debian's npm package would conflict with: ask for it only when the
+# command is missing.
+command -v npm >/dev/null || packages+=(npm)
 
 missing=()
 for p in "${packages[@]}"; do

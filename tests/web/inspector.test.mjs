@@ -1,0 +1,190 @@
+// End-to-end test of the web inspector in headless Chromium against a running server
+// (HYPOSCOPE_URL; tests/web/run.sh starts one on a free port): plan a demo problem in GEGRH, scrub
+// to the end, step back, toggle layers, follow a copied link, and the key map of docs/shortcuts.md.
+// Screenshots go to HYPOSCOPE_WEB_OUTPUT.
+import { after, before, test } from 'node:test';
+import assert from 'node:assert/strict';
+import { mkdirSync, readFileSync } from 'node:fs';
+import { dirname, join } from 'node:path';
+import { fileURLToPath } from 'node:url';
+import { launch, pixelHash, waitShown } from './browser.mjs';
+
+const BASE = process.env.HYPOSCOPE_URL;
+const OUT = process.env.HYPOSCOPE_WEB_OUTPUT || join(dirname(fileURLToPath(import.meta.url)), 'output');
+const SOURCE = process.env.HYPOSCOPE_SOURCE_DIR || join(dirname(fileURLToPath(import.meta.url)), '..', '..');
+assert.ok(BASE, 'HYPOSCOPE_URL must name the server to test');
+mkdirSync(OUT, { recursive: true });
+
+let browser;
+const pageErrors = [];
+
+before(async () => { browser = await launch(); });
+after(async () => { if (browser) await browser.close(); });
+
+async function openPage(url) {
+  const page = await browser.context.newPage();
+  page.on('pageerror', (e) => pageErrors.push(String(e)));
+  page.on('console', (m) => { if (m.type() === 'error') pageErrors.push(m.text()); });
+  await page.goto(url);
+  await page.waitForSelector('body[data-ready="true"]', { timeout: 30000 });
+  return page;
+}
+
+const stepOf = (page) => page.$eval('#step', (e) => Number(e.value));
+const lastStep = (page) => page.$eval('#scrubber', (e) => Number(e.max));
+
+test('plan GEGRH, scrub, step back, toggle layers, follow the link', async () => {
+  const page = await openPage(`${BASE}/`);
+  await page.selectOption('#dataset', 'demo');
+  await page.selectOption('#problem', 'demo-d00_c05');
+  await page.selectOption('#mode', 'gegrh');
+  await page.fill('#hypotheses', '2');
+  await page.fill('#time-limit', '10');
+  await page.click('#plan');
+  // The plan runs on the server; the page polls until the trace has ended.
+  await page.waitForSelector('body[data-trace="ended"]', { timeout: 60000 });
+  assert.match(await page.textContent('#status'), /finished/);
+  const last = await lastStep(page);
+  assert.ok(last > 1000, `the trace has ${last + 1} events`);
+
+  // Scrub: drag the scrubber's thumb from the start to past its right end.
+  await page.keyboard.press('Home');
+  await waitShown(page, 0);
+  const first = await pixelHash(page);
+  const box = await page.locator('#scrubber').boundingBox();
+  await page.mouse.move(box.x + 4, box.y + box.height / 2);
+  await page.mouse.down();
+  await page.mouse.move(box.x + box.width / 2, box.y + box.height / 2, { steps: 5 });
+  await page.mouse.move(box.x + box.width + 40, box.y + box.height / 2, { steps: 5 });
+  await page.mouse.up();
+  assert.equal(await stepOf(page), last);
+  await waitShown(page, last);
+  const end = await pixelHash(page);
+  assert.notEqual(end, first, 'the last step looks different from the first');
+
+  // The final path: the state says there is a solution, and hiding the solution layer changes
+  // the picture (so it was drawn).
+  await page.click('.tabs [data-tab="state"]');
+  await page.waitForFunction(() => document.getElementById('state-summary').dataset.solution === 'yes', null, { timeout: 20000 });
+  const summary = await page.textContent('#state-summary');
+  assert.match(summary, /solution\s*cost/);
+  await page.click('.tabs [data-tab="layers"]');
+  await page.uncheck('#layer-toggles input[data-layer="solution"]');
+  await page.waitForFunction(() => window.hyposcopeSnapshots.shown.includes('hidden=solution'), null, { timeout: 20000 });
+  assert.notEqual(await pixelHash(page), end, 'hiding the solution changed the picture');
+  await page.check('#layer-toggles input[data-layer="solution"]');
+  await waitShown(page, last);
+  assert.equal(await pixelHash(page), end);
+  await page.click('.tabs [data-tab="state"]');
+  await page.waitForFunction(() => document.getElementById('state-summary').dataset.solution === 'yes', null, { timeout: 20000 });
+  await page.screenshot({ path: join(OUT, 'inspector_final.png') });
+  await page.click('.tabs [data-tab="layers"]');
+
+  // Step back with the key.
+  await page.keyboard.press('ArrowLeft');
+  assert.equal(await stepOf(page), last - 1);
+  await waitShown(page, last - 1);
+
+  // Toggle a layer: the search tree off.
+  const beforeToggle = await pixelHash(page);
+  await page.uncheck('#layer-toggles input[data-layer="expansions"]');
+  await page.waitForFunction(() => window.hyposcopeSnapshots.shown.includes('hidden=expansions'), null, { timeout: 20000 });
+  const toggled = await pixelHash(page);
+  assert.notEqual(toggled, beforeToggle, 'hiding the search tree changed the picture');
+  await page.screenshot({ path: join(OUT, 'inspector_gegrh.png') });
+
+  // Copy the link and open it in a new page: the same view.
+  await page.click('.tabs [data-tab="state"]');
+  await page.click('#copy-link');
+  const link = await page.inputValue('#share-link');
+  assert.match(link, /trace=/);
+  assert.match(link, /step=/);
+  assert.match(link, /hidden=expansions/);
+  const again = await openPage(link);
+  await waitShown(again, last - 1);
+  assert.equal(await stepOf(again), last - 1);
+  assert.equal(await again.isChecked('#layer-toggles input[data-layer="expansions"]'), false);
+  assert.equal(await again.isChecked('#layer-toggles input[data-layer="solution"]'), true);
+  assert.equal(await pixelHash(again), toggled, 'the link shows the same picture');
+  await again.screenshot({ path: join(OUT, 'inspector_link.png') });
+
+  // Clicking the picture picks a node.
+  await again.click('#snapshot', { position: { x: 300, y: 200 } });
+  await again.waitForFunction(() => document.getElementById('node-details').children.length > 0, null, { timeout: 20000 });
+  await again.close();
+  await page.close();
+  assert.deepEqual(pageErrors, []);
+});
+
+test('the help lists exactly the key map of docs/shortcuts.md, and keys move', async () => {
+  const doc = readFileSync(join(SOURCE, 'docs', 'shortcuts.md'), 'utf8');
+  const clean = (s) => s.replace(/`/g, '').trim();
+  const expected = doc.split('\n').filter((l) => l.startsWith('| `'))
+    .map((l) => l.split('|').slice(1, 3).map(clean));
+  assert.ok(expected.length >= 20);
+  const page = await openPage(`${BASE}/`);
+  const rows = await page.$$eval('#help-keys tr', (trs) => trs.map((tr) => [...tr.children].map((td) => td.textContent)));
+  assert.deepEqual(rows, expected);
+
+  // Open the plan made above and move with the keys.
+  const trace = await page.$eval('#trace', (s) => [...s.options].map((o) => o.value).find((v) => v.includes('gegrh')));
+  assert.ok(trace, 'the GEGRH trace is listed');
+  await page.selectOption('#trace', trace);
+  await page.waitForSelector('body[data-trace="ended"]', { timeout: 30000 });
+  await waitShown(page, 0);
+  const last = await lastStep(page);
+  await page.keyboard.press('End');
+  assert.equal(await stepOf(page), last);
+  await page.keyboard.press('Home');
+  assert.equal(await stepOf(page), 0);
+  await page.keyboard.press('PageDown');
+  assert.equal(await stepOf(page), 1000);
+  // S / Shift+S: the next / previous solution, as the server's event list has them.
+  const from = await stepOf(page);
+  const next = await (await fetch(`${BASE}/api/v1/traces/${trace}/events?from=${from + 1}&kinds=solution_improved&limit=2`)).json();
+  assert.equal(next.events.length, 2, 'two solutions come after step 1000');
+  const [s1, s2] = next.events.map((e) => e.index);
+  const stepIs = (k) => page.waitForFunction((x) => Number(document.getElementById('step').value) === x, k, { timeout: 10000 });
+  await page.keyboard.press('s');
+  await stepIs(s1);
+  await page.keyboard.press('s');
+  await stepIs(s2);
+  await page.keyboard.press('Shift+S');
+  await stepIs(s1);
+  await page.keyboard.press('?');
+  assert.equal(await page.$eval('#help', (d) => d.open), true);
+  await page.screenshot({ path: join(OUT, 'inspector_help.png') });
+  await page.keyboard.press('Escape');
+  await page.close();
+  assert.deepEqual(pageErrors, []);
+});
+
+test('compare two modes, and the benchmark box plots', async () => {
+  const page = await openPage(`${BASE}/?dataset=demo&problem=demo-d00_c02&hypotheses=2`);
+  await page.click('.tabs [data-tab="compare"]');
+  await page.selectOption('#compare-a', 'sh');
+  await page.selectOption('#compare-b', 'gegrh');
+  await page.click('#compare-form button[type="submit"]');
+  await page.waitForFunction(() => document.getElementById('compare-diff').children.length > 0, null, { timeout: 60000 });
+  const diff = await page.textContent('#compare-diff');
+  assert.match(diff, /expansions/);
+  await page.waitForFunction(() => {
+    const imgs = [...document.querySelectorAll('#compare-images img'), document.getElementById('compare-figure')];
+    return imgs.length === 3 && imgs.every((i) => i.complete && i.naturalWidth > 0);
+  }, null, { timeout: 60000 });
+  await page.screenshot({ path: join(OUT, 'inspector_compare.png') });
+
+  await page.click('.tabs [data-tab="bench"]');
+  await page.fill('#bench-problems', '2');
+  await page.fill('#bench-modes', 'sh,gegrh');
+  await page.fill('#bench-time', '0.2');
+  await page.click('#bench-form button[type="submit"]');
+  await page.waitForFunction(() => {
+    const imgs = [...document.querySelectorAll('#bench-plots img')];
+    return imgs.length === 2 && imgs.every((i) => i.complete && i.naturalWidth > 0);
+  }, null, { timeout: 120000 });
+  assert.match(await page.textContent('#bench-status'), /runs/);
+  await page.screenshot({ path: join(OUT, 'inspector_bench.png') });
+  await page.close();
+  assert.deepEqual(pageErrors, []);
+});
