@@ -106,7 +106,7 @@ void RenderPool::work(std::size_t index) {
       continue;
     }
     const auto t1 = std::chrono::steady_clock::now();
-    auto png = encodePng(*image);
+    auto png = encodePng(*image, PngEffort::Fast);
     out.timing.encodeMs = msSince(t1);
     if (!png) {
       job.promise.set_value(png.error());

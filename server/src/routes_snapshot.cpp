@@ -41,9 +41,11 @@ void snapshotRoute(const httplib::Request& req, httplib::Response& res, ServerCo
   if (!locked) return replyError(res, locked.error());
   auto step = stepOf(q, *locked->session);
   if (!step) return replyError(res, step.error());
+  const auto sceneStart = std::chrono::steady_clock::now();
   auto built = buildView(ctx, *locked, *step, view);
   if (!built) return replyError(res, built.error());
   locked->lock.unlock();  // drawing needs only the copy
+  const double sceneMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - sceneStart).count();
 
   std::shared_ptr<CachedBody> body;
   if (svg) {
@@ -58,7 +60,7 @@ void snapshotRoute(const httplib::Request& req, httplib::Response& res, ServerCo
       return replyError(res, {status, "", png.error().message});
     }
     body = std::make_shared<CachedBody>(CachedBody{std::string(png->bytes.begin(), png->bytes.end()), "image/png"});
-    res.set_header("Server-Timing", "queue;dur=" + std::to_string(png->timing.queueMs) +
+    res.set_header("Server-Timing", "scene;dur=" + std::to_string(sceneMs) + ", queue;dur=" + std::to_string(png->timing.queueMs) +
                                         ", render;dur=" + std::to_string(png->timing.renderMs) +
                                         ", encode;dur=" + std::to_string(png->timing.encodeMs));
   }

@@ -117,10 +117,14 @@ DecodeStatus decodeRows(png_structp png, png_infop info, ReadCursor& cursor, Dec
 }
 
 // Calls setjmp; creates no object with a destructor.
-bool encodeRows(png_structp png, png_infop info, int width, int height, int colorType,
+bool encodeRows(png_structp png, png_infop info, int width, int height, int colorType, PngEffort effort,
                 std::vector<png_bytep>& rows, std::vector<std::uint8_t>& out) {
   if (setjmp(png_jmpbuf(png))) return false;
   png_set_write_fn(png, &out, writeToVector, flushNothing);
+  if (effort == PngEffort::Fast) {
+    png_set_compression_level(png, 1);
+    png_set_filter(png, PNG_FILTER_TYPE_BASE, PNG_FILTER_UP);
+  }
   png_set_IHDR(png, info, static_cast<png_uint_32>(width), static_cast<png_uint_32>(height), 8,
                colorType, PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT,
                PNG_FILTER_TYPE_DEFAULT);
@@ -132,7 +136,7 @@ bool encodeRows(png_structp png, png_infop info, int width, int height, int colo
 
 // 8-bit PNG of `channels` bytes per pixel (1 grey, 4 RGBA), row 0 at the top.
 Result<std::vector<std::uint8_t>> encodeChannels(int width, int height, int channels,
-                                                 std::span<const std::uint8_t> pixels) {
+                                                 std::span<const std::uint8_t> pixels, PngEffort effort) {
   if (width <= 0 || height <= 0) {
     return makeError(ErrorKind::Invalid, "PNG encode: image of " + std::to_string(width) + "x" +
                                              std::to_string(height) +
@@ -169,7 +173,7 @@ Result<std::vector<std::uint8_t>> encodeChannels(int width, int height, int chan
   }
   std::vector<std::uint8_t> out;
   const int colorType = channels == 1 ? PNG_COLOR_TYPE_GRAY : PNG_COLOR_TYPE_RGBA;
-  const bool ok = encodeRows(png, info, width, height, colorType, rows, out);
+  const bool ok = encodeRows(png, info, width, height, colorType, effort, rows, out);
   png_destroy_write_struct(&png, &info);
   if (!ok) return makeError(ErrorKind::Io, std::string("PNG encode failed: ") + state.message);
   return out;
@@ -178,12 +182,16 @@ Result<std::vector<std::uint8_t>> encodeChannels(int width, int height, int chan
 }  // namespace
 
 Result<std::vector<std::uint8_t>> encodePng(const RgbaImage& image) {
-  return encodeChannels(image.width, image.height, 4, image.pixels);
+  return encodeChannels(image.width, image.height, 4, image.pixels, PngEffort::Default);
+}
+
+Result<std::vector<std::uint8_t>> encodePng(const RgbaImage& image, PngEffort effort) {
+  return encodeChannels(image.width, image.height, 4, image.pixels, effort);
 }
 
 Result<std::vector<std::uint8_t>> encodeGrayPng(int width, int height,
                                                 std::span<const std::uint8_t> pixels) {
-  return encodeChannels(width, height, 1, pixels);
+  return encodeChannels(width, height, 1, pixels, PngEffort::Default);
 }
 
 Result<RgbaImage> decodePng(std::span<const std::uint8_t> bytes, const std::string& sourceName) {
