@@ -2,7 +2,7 @@
 #   make          build Release into build/
 #   make deps     install missing Debian 12 packages (idempotent)
 #   make test     deps + build + the whole ctest suite
-#   make serve    deps + build + the main job on the bundled demo dataset
+#   make serve    deps + build + the web inspector on the bundled datasets (prints its URL)
 #   make bench    deps + build + every benchmark under bench/
 #   make clean    remove build/
 BUILD_DIR  ?= build

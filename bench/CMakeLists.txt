@@ -12,3 +12,7 @@ foreach(drawing bench_render bench_session)
     target_link_libraries(${drawing} PRIVATE hyposcope_render)
   endif()
 endforeach()
+# The server benchmark runs the server in process and talks to it with the httplib client.
+if(TARGET bench_server)
+  target_link_libraries(bench_server PRIVATE hyposcope_server PkgConfig::HTTPLIB)
+endif()

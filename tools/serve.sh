@@ -1,18 +1,14 @@
 #!/usr/bin/env bash
-# The main job on the bundled demo dataset. Until the web inspector exists (no server yet), it
-# plans every demo problem in every mode with 3 maps and prints the results side by side.
+# `make serve` (after deps and build): the web inspector on the bundled datasets, datasets/demo and
+# datasets/field221. The server prints the URL to open; Ctrl+C stops it (plans are cancelled, the
+# traces written so far stay in BUILD/traces). PORT (default 8080; 0 picks a free one) and HOST
+# (default 127.0.0.1: this machine only) choose where it listens.
 set -euo pipefail
 build=${1:-build}
-bin="$build/bin/hyposcope"
-[[ -x "$bin" ]] || { echo "serve: $bin not built; run make" >&2; exit 1; }
 cd "$(dirname "$0")/.."
-shopt -s nullglob
-problems=(datasets/demo/demo-*.json)
-[[ ${#problems[@]} -gt 0 ]] || { echo "serve: no problems in datasets/demo" >&2; exit 1; }
-echo "hyposcope: the web inspector is not built yet; planning the demo dataset instead."
-for p in "${problems[@]}"; do
-  for mode in sh veh peh geh gegrh; do
-    echo "== $p --mode $mode"
-    "$bin" plan "$p" --mode "$mode" || true
-  done
-done
+bin="$build/bin/hyposcope"
+[[ -x "$bin" && -x "$build/bin/hyposcope-server" ]] || { echo "serve: $bin or hyposcope-server not built; run make" >&2; exit 1; }
+port=${PORT:-8080}
+host=${HOST:-127.0.0.1}
+echo "serve: the web inspector on datasets/demo and datasets/field221; open the URL below (Ctrl+C stops it)"
+exec "$bin" serve --port "$port" --host "$host" --data datasets/demo --data datasets/field221 --traces "$build/traces"
