@@ -21,6 +21,9 @@ if(HYPOSCOPE_SANITIZE)
   add_link_options(-fsanitize=${HYPOSCOPE_SANITIZE})
 endif()
 
+# Eigen: the viewer's camera, world/screen mapping and picking geometry (viewer/logic). Core keeps
+# its frame arithmetic scalar: the generator's bytes and the planner's outputs depend on its exact
+# rounding order, which Eigen's expression evaluation would change (docs/datasets.md, "Reproducibility").
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(PNG REQUIRED)

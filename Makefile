@@ -4,6 +4,8 @@
 #   make test     deps + build + the whole ctest suite
 #   make serve    deps + build + the web inspector on the bundled datasets (prints its URL)
 #   make bench    deps + build + every benchmark under bench/
+#   make test-sanitize  the whole suite built with AddressSanitizer + UndefinedBehaviorSanitizer
+#   make test-tsan      ThreadSanitizer over the server, live-trace and concurrent-planning tests
 #   make clean    remove build/
 BUILD_DIR  ?= build
 BUILD_TYPE ?= Release
@@ -11,7 +13,16 @@ JOBS       ?= 2
 CMAKE      ?= cmake
 CTEST      ?= ctest
 
-.PHONY: all deps configure build test serve bench clean
+SANITIZE_DIR ?= build-asan
+TSAN_DIR     ?= build-tsan
+# Sanitizer runs stop at the first report; leaks inside the GL driver are not ours.
+SANITIZER_ENV = ASAN_OPTIONS=detect_leaks=1:halt_on_error=1:abort_on_error=1 \
+                UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 \
+                LSAN_OPTIONS=suppressions=$(CURDIR)/tools/sanitizers/lsan.supp:print_suppressions=0 \
+                TSAN_OPTIONS=halt_on_error=1:second_deadlock_stack=1:suppressions=$(CURDIR)/tools/sanitizers/tsan.supp
+TSAN_TESTS ?= Server|Session|LiveTrace|TraceFollower|Concurrent|Font
+
+.PHONY: all deps configure build test serve bench clean test-sanitize test-tsan
 
 all: build
 
@@ -38,5 +49,17 @@ bench: deps
 	$(MAKE) --no-print-directory build
 	./tools/bench.sh $(BUILD_DIR)
 
+test-sanitize: deps
+	$(CMAKE) -S . -B $(SANITIZE_DIR) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DHYPOSCOPE_SANITIZE=address,undefined \
+	  -DHYPOSCOPE_BUILD_BENCH=OFF
+	$(CMAKE) --build $(SANITIZE_DIR) -j$(JOBS)
+	$(SANITIZER_ENV) $(CTEST) --test-dir $(SANITIZE_DIR) --output-on-failure -j$(JOBS)
+
+test-tsan: deps
+	$(CMAKE) -S . -B $(TSAN_DIR) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DHYPOSCOPE_SANITIZE=thread \
+	  -DHYPOSCOPE_BUILD_BENCH=OFF
+	$(CMAKE) --build $(TSAN_DIR) -j$(JOBS)
+	$(SANITIZER_ENV) $(CTEST) --test-dir $(TSAN_DIR) --output-on-failure -j$(JOBS) -R '$(TSAN_TESTS)'
+
 clean:
-	rm -rf $(BUILD_DIR)
+	rm -rf $(BUILD_DIR) $(SANITIZE_DIR) $(TSAN_DIR)

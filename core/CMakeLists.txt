@@ -22,7 +22,7 @@ file(GLOB_RECURSE HYPOSCOPE_CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURC
 add_library(hyposcope_core STATIC ${HYPOSCOPE_CORE_SOURCES})
 target_include_directories(hyposcope_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
                                           PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_link_libraries(hyposcope_core PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json
+target_link_libraries(hyposcope_core PUBLIC nlohmann_json::nlohmann_json
                                      PRIVATE PNG::PNG PkgConfig::ZSTD Threads::Threads ${HYPOSCOPE_YAML_CPP}
                                              Freetype::Freetype)
 set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/src/scene/font_data.cpp PROPERTIES

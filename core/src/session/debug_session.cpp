@@ -278,7 +278,9 @@ std::optional<std::uint64_t> DebugSession::bookmark(std::string_view name) const
 
 Result<void> DebugSession::setBookmark(const std::string& name, std::uint64_t event) {
   Impl& m = *impl_;
-  if (name.empty() || name.size() > 1024) return makeError(ErrorKind::Invalid, "a bookmark name must have 1 to 1024 bytes");
+  if (name.empty() || name.size() > kTraceMaxBookmarkName) {
+    return makeError(ErrorKind::Invalid, "a bookmark name must have 1 to " + std::to_string(kTraceMaxBookmarkName) + " bytes");
+  }
   if (event >= size()) {
     return makeError(ErrorKind::Invalid, "event " + std::to_string(event) + " is past the last event (the trace has " +
                                              std::to_string(size()) + ")");

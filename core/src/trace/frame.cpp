@@ -12,8 +12,6 @@
 namespace hyposcope::trace_detail {
 namespace {
 
-constexpr std::size_t kMaxBookmarkName = 1024;
-
 std::string hex32(std::uint32_t v) {
   char buf[16];
   std::snprintf(buf, sizeof buf, "0x%08x", v);
@@ -223,7 +221,7 @@ std::vector<std::uint8_t> encodeBookmarks(const std::vector<TraceBookmark>& mark
   ByteWriter w(out);
   w.u32(static_cast<std::uint32_t>(marks.size()));
   for (const auto& m : marks) {
-    w.text(m.name.substr(0, kMaxBookmarkName));
+    w.text(m.name.substr(0, kTraceMaxBookmarkName));
     w.u64(m.eventIndex);
   }
   return out;
@@ -237,7 +235,7 @@ Result<std::vector<TraceBookmark>> decodeBookmarks(std::span<const std::uint8_t>
   marks.reserve(n);
   for (std::uint32_t i = 0; i < n && r.ok(); ++i) {
     const std::uint32_t len = r.u32();
-    if (len > kMaxBookmarkName) r.fail("bookmark name longer than " + std::to_string(kMaxBookmarkName));
+    if (len > kTraceMaxBookmarkName) r.fail("bookmark name longer than " + std::to_string(kTraceMaxBookmarkName));
     auto name = r.bytes(len);
     const std::uint64_t index = r.u64();
     if (r.ok()) marks.push_back({std::string(name.begin(), name.end()), index});

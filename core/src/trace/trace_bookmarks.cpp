@@ -10,8 +10,9 @@ namespace hyposcope {
 Result<void> appendTraceBookmark(const std::filesystem::path& path, const std::string& name,
                                  std::uint64_t eventIndex) {
   const std::string where = "trace '" + path.string() + "'";
-  if (name.empty() || name.size() > 1024) {
-    return makeError(ErrorKind::Invalid, where + ": a bookmark name must have 1 to 1024 bytes");
+  if (name.empty() || name.size() > kTraceMaxBookmarkName) {
+    return makeError(ErrorKind::Invalid, where + ": a bookmark name must have 1 to " +
+                                             std::to_string(kTraceMaxBookmarkName) + " bytes");
   }
   auto file = TraceFile::open(path);
   if (!file) return file.error();

@@ -29,6 +29,7 @@ inline constexpr std::array<std::uint8_t, 8> kTraceFileMagic{'H', 'P', 'S', 'T',
 inline constexpr std::size_t kTraceFrameHeaderSize = 36;
 inline constexpr std::size_t kTraceTrailerSize = 24;
 inline constexpr std::uint32_t kTraceMaxWriterBytes = 4096;
+inline constexpr std::size_t kTraceMaxBookmarkName = 1024;  // bytes; longer names are refused
 // No frame payload (raw or stored) may exceed this; checked before any allocation.
 inline constexpr std::uint32_t kTraceMaxFramePayload = 64u << 20;
 // At most this many events per chunk. Chunks are normally closed by size first (chunkBytes).
