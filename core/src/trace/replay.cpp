@@ -92,7 +92,13 @@ class ReplayBuilder {
   bool ensureNode(std::size_t slot, NodeId n, std::uint64_t event, const LatticeState* state) {
     if (n == kNoNode) return false;
     ContextData& c = d_.contexts[slot];
-    if (n < c.states.size()) return true;
+    if (n < c.states.size()) {
+      // A finished reroute's table was released; a damaged trace may name its nodes again
+      // (or reuse its context id), so the table is restored before anyone indexes it.
+      auto& cur = current_[slot];
+      if (cur.size() < c.states.size()) cur.resize(c.states.size(), kNoMutation);
+      return true;
+    }
     if (n - c.states.size() > kMaxNodeJump) {
       warn("event " + std::to_string(event) + " names node " + std::to_string(n) + " of context " +
            std::to_string(c.id) + ", far beyond the " + std::to_string(c.states.size()) + " created");
