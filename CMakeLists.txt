@@ -36,6 +36,7 @@ add_subdirectory(core)
 add_subdirectory(render)
 add_subdirectory(cli)
 add_subdirectory(server)
+add_subdirectory(viewer)
 
 if(HYPOSCOPE_BUILD_TESTS)
   enable_testing()
