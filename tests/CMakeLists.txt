@@ -32,6 +32,7 @@ foreach(t IN ITEMS server_test_server_signals)
   target_compile_definitions(${t} PRIVATE HYPOSCOPE_SERVER="$<TARGET_FILE:hyposcope-server>")
   add_dependencies(${t} hyposcope-server)
 endforeach()
+hyposcope_add_test_dir(viewer hyposcope_viewer_logic)
 
 # core/ stays pure: no GL, GLFW, EGL, ImGui or HTTP header may be included under core/.
 add_test(NAME core_purity
@@ -46,3 +47,12 @@ add_test(NAME web_inspector
          COMMAND ${CMAKE_SOURCE_DIR}/tests/web/run.sh $<TARGET_FILE:hyposcope-server> ${CMAKE_SOURCE_DIR}
                  ${CMAKE_BINARY_DIR}/tests/web-output)
 set_tests_properties(web_inspector PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600)
+# The scripted viewer test runs the real hyposcope-viewer under xvfb-run.
+if(TARGET viewer_test_viewer_script)
+  if(TARGET hyposcope-viewer)
+    target_compile_definitions(viewer_test_viewer_script PRIVATE HYPOSCOPE_VIEWER="$<TARGET_FILE:hyposcope-viewer>")
+    add_dependencies(viewer_test_viewer_script hyposcope-viewer)
+  else()
+    target_compile_definitions(viewer_test_viewer_script PRIVATE HYPOSCOPE_VIEWER="/nonexistent/hyposcope-viewer")
+  endif()
+endif()

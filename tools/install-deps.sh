@@ -10,6 +10,7 @@ packages=(
   libpng-dev zlib1g-dev libzstd-dev
   libyaml-cpp-dev libfreetype-dev fonts-dejavu-core
   libimgui-dev libglfw3-dev
+  xvfb xauth
   libegl-dev libgl-dev libegl-mesa0 libgl1-mesa-dri
   libcpp-httplib-dev
   googletest libgtest-dev libgmock-dev libbenchmark-dev

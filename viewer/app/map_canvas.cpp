@@ -1,0 +1,67 @@
+#include "map_canvas.hpp"
+
+#ifndef GL_GLEXT_PROTOTYPES
+#define GL_GLEXT_PROTOTYPES 1
+#endif
+#include <GL/glcorearb.h>
+
+#include <cstring>
+#include <vector>
+
+namespace hyposcope::viewer {
+
+MapCanvas::~MapCanvas() { release(); }
+
+void MapCanvas::release() {
+  if (framebuffer_ != 0) glDeleteFramebuffers(1, &framebuffer_);
+  if (texture_ != 0) glDeleteTextures(1, &texture_);
+  framebuffer_ = texture_ = 0;
+  width_ = height_ = 0;
+}
+
+Result<void> MapCanvas::draw(render::Renderer& renderer, const Scene& scene, int width, int height) {
+  if (auto ok = checkImageSize(width, height); !ok) return ok;
+  if (width != width_ || height != height_ || framebuffer_ == 0) {
+    release();
+    glGenTextures(1, &texture_);
+    glBindTexture(GL_TEXTURE_2D, texture_);
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, width, height, 0, GL_RGBA, GL_UNSIGNED_BYTE, nullptr);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+    glBindTexture(GL_TEXTURE_2D, 0);
+    glGenFramebuffers(1, &framebuffer_);
+    glBindFramebuffer(GL_FRAMEBUFFER, framebuffer_);
+    glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, texture_, 0);
+    const GLenum status = glCheckFramebufferStatus(GL_FRAMEBUFFER);
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+    if (status != GL_FRAMEBUFFER_COMPLETE) {
+      release();
+      return makeError(ErrorKind::Unsupported, "the GL refused a " + std::to_string(width) + " x " +
+                                                   std::to_string(height) + " framebuffer");
+    }
+    width_ = width;
+    height_ = height;
+  }
+  glBindFramebuffer(GL_FRAMEBUFFER, framebuffer_);
+  auto r = renderer.draw(scene, {width, height});
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);
+  return r;
+}
+
+RgbaImage MapCanvas::read() const {
+  RgbaImage img;
+  if (framebuffer_ == 0) return img;
+  img.width = width_;
+  img.height = height_;
+  const std::size_t stride = static_cast<std::size_t>(width_) * 4;
+  std::vector<std::uint8_t> rows(stride * height_);
+  img.pixels.resize(rows.size());
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, framebuffer_);
+  glPixelStorei(GL_PACK_ALIGNMENT, 1);
+  glReadPixels(0, 0, width_, height_, GL_RGBA, GL_UNSIGNED_BYTE, rows.data());
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, 0);
+  for (int y = 0; y < height_; ++y) std::memcpy(img.pixels.data() + stride * y, rows.data() + stride * (height_ - 1 - y), stride);
+  return img;
+}
+
+}  // namespace hyposcope::viewer

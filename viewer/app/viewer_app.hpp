@@ -1,0 +1,109 @@
+// The viewer's windows around one ViewerDocument: each window is one function in its own file
+// (window_*.cpp) that draws what the document decides. ViewerApp holds what only drawing needs
+// (the renderer, the canvases, text buffers of dialogs) and routes keys to the document.
+#pragma once
+
+#include <array>
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "document.hpp"
+#include "map_canvas.hpp"
+#include "param_form.hpp"
+#include "hyposcope/render/renderer.hpp"
+
+namespace hyposcope::viewer {
+
+// Where each tiled window goes for a display of the given size (pixels).
+struct WindowRect {
+  float x = 0, y = 0, w = 0, h = 0;
+};
+struct TiledLayout {
+  WindowRect map, timeline, events, search, node, breakpoints, messages;
+};
+[[nodiscard]] TiledLayout tiledLayout(float width, float height, float menuBar);
+
+struct MapWindowState {
+  MapCanvas canvas;
+  Scene shown;                        // the scene as last drawn (regions from the camera)
+  std::vector<PanelLayout> layouts;   // its panels' placement in the canvas
+  float originX = 0, originY = 0;     // the canvas's top-left on the screen
+  std::string error;                  // why nothing is drawn
+  double drawMs = 0.0;
+};
+
+struct CompareWindowState {
+  MapCanvas canvas;
+  std::optional<TraceSceneBuilder> builderA, builderB;
+  Scene scene;
+  std::uint64_t builtFor = ~0ull;
+  std::string error;
+};
+
+struct DialogState {
+  std::array<char, 64> goTo{};
+  std::array<char, 64> bookmark{};
+  std::array<char, 128> breakpoint{};
+  std::array<char, 1024> path{};
+  std::filesystem::path folder;
+  int openMode = 4;          // index into kAllModes for problems (GEGRH)
+  bool openAsCompare = false;
+  int exportWidth = 1600, exportHeight = 900;
+  std::array<char, 1024> exportPath{};
+  std::string exportResult;
+  std::optional<ParamForm> params;
+  const Problem* paramsOf = nullptr;
+  int compareMode = 1;       // VEH
+  std::uint64_t listFollowed = ~0ull;  // the event the event list last scrolled to
+  int contextFilter = 0;
+  int contextId = 0;
+};
+
+class ViewerApp {
+ public:
+  ViewerApp(ViewerDocument& doc, render::Renderer& renderer);
+  // Every window for a display of this size; keys are read unless a text field has them.
+  void buildFrame(float displayWidth, float displayHeight);
+  // The map view (as the map window shows it) to a PNG or SVG file of the given size.
+  [[nodiscard]] Result<void> exportView(const std::filesystem::path& file, int width, int height);
+  // What the windows show, for scripts and tests: selection, panels (screen rectangles),
+  // node panel lines, search summary, status, messages.
+  [[nodiscard]] nlohmann::json dump() const;
+
+  ViewerDocument& doc;
+  render::Renderer& renderer;
+  MapWindowState map;
+  CompareWindowState compare;
+  DialogState dialogs;
+  std::vector<std::string> nodeLines;    // what the node window drew last
+  std::vector<std::string> searchLines;  // what the search window drew last
+  bool quitRequested = false;
+
+ private:
+  void handleKeys();
+};
+
+// One function per window (window_<name>.cpp).
+void drawMenuBar(ViewerApp& app);
+void drawMapWindow(ViewerApp& app, const WindowRect* tile);
+void drawTimelineWindow(ViewerApp& app, const WindowRect* tile);
+void drawEventsWindow(ViewerApp& app, const WindowRect* tile);
+void drawSearchWindow(ViewerApp& app, const WindowRect* tile);
+void drawNodeWindow(ViewerApp& app, const WindowRect* tile);
+void drawBreakpointsWindow(ViewerApp& app, const WindowRect* tile);
+void drawMessagesWindow(ViewerApp& app, const WindowRect* tile);
+void drawCompareWindow(ViewerApp& app);
+void drawParametersWindow(ViewerApp& app);
+void drawExportWindow(ViewerApp& app);
+void drawOpenWindow(ViewerApp& app);
+void drawHelpWindow(ViewerApp& app);
+void drawGoToAndBookmarkPopups(ViewerApp& app);
+
+// Places a window at its tile (every frame while the layout is tiled).
+void placeWindow(const WindowRect* tile);
+
+}  // namespace hyposcope::viewer
