@@ -158,7 +158,7 @@ TEST_F(DocumentTest, PlansLiveFollowsTheGrowingTraceAndBookmarksPersist) {
   // Run to the first graph revision from the start, as a person would with R.
   d.perform(Action::First);
   d.perform(Action::NextRevision);
-  if (d.session()->trace().count(kindIndex(EventKind::GraphRevised)) > 0) {
+  if (d.session()->trace().count(EventKind::GraphRevised) > 0) {
     EXPECT_TRUE(std::holds_alternative<GraphRevised>(d.session()->trace().at(d.current()).payload));
   } else {
     EXPECT_NE(d.status.find("no graph_revised"), std::string::npos) << d.status;

@@ -64,7 +64,7 @@ TEST(EventList, ChangingTheFilterRebuildsAndClearingItNeedsNoTable) {
   f.kinds.fill(false);
   f.kinds[kindIndex(EventKind::SolutionImproved)] = true;
   model.setFilter(f);
-  EXPECT_EQ(model.rowCount(), s.trace().count(kindIndex(EventKind::SolutionImproved)));
+  EXPECT_EQ(model.rowCount(), s.trace().count(EventKind::SolutionImproved));
   model.setFilter(EventFilter{});
   EXPECT_EQ(model.rowCount(), s.size());
 }

@@ -122,7 +122,7 @@ TEST_P(NavigatorAllModes, BreakpointMovesFollowFindBreakpoint) {
     at = *r.event;
     ++hits;
   }
-  EXPECT_EQ(hits, s.trace().count(kindIndex(EventKind::SolutionImproved)));
+  EXPECT_EQ(hits, s.trace().count(EventKind::SolutionImproved));
   // A node breakpoint toggled on the start node, then off.
   EXPECT_TRUE(list.toggleNode(0, 0));
   EXPECT_TRUE(list.hasNode(0, 0));
