@@ -132,7 +132,8 @@ int main(int argc, char** argv) {
   }
   ViewerDocument doc;
   ViewerApp app(doc, *renderer);
-  doc.inform(Message::Level::Info, std::string("hyposcope ") + buildInfoString() + ", " + backend->glDescription());
+  app.map.adaptive = !script;  // a script's screenshots show the full scene at full size
+  doc.inform(Message::Level::Info, buildInfoString() + ", " + backend->glDescription());
   if (args->file) doc.open(*args->file, args->mode, args->problem);
   if (args->compare) {
     if (const auto m = parseMode(*args->compare)) {

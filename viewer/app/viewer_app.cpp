@@ -145,9 +145,10 @@ nlohmann::json ViewerApp::dump() const {
   if (sel.cell) j["selection"]["cell"] = {sel.cell->x, sel.cell->y};
   json panels = json::array();
   for (const PanelLayout& p : map.layouts) {
-    panels.push_back({{"x", map.originX + p.viewport.x}, {"y", map.originY + p.viewport.y},
-                      {"width", p.viewport.width}, {"height", p.viewport.height},
-                      {"scale", p.transform.scale}});
+    const double s = map.scale;  // canvas pixels per screen pixel
+    panels.push_back({{"x", map.originX + p.viewport.x / s}, {"y", map.originY + p.viewport.y / s},
+                      {"width", p.viewport.width / s}, {"height", p.viewport.height / s},
+                      {"scale", p.transform.scale / s}});
   }
   j["panels"] = panels;
   j["map_error"] = map.error;

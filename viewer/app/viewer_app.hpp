@@ -12,6 +12,7 @@
 #include <nlohmann/json.hpp>
 
 #include "document.hpp"
+#include "inspect.hpp"
 #include "map_canvas.hpp"
 #include "param_form.hpp"
 #include "hyposcope/render/renderer.hpp"
@@ -30,10 +31,18 @@ struct TiledLayout {
 struct MapWindowState {
   MapCanvas canvas;
   Scene shown;                        // the scene as last drawn (regions from the camera)
-  std::vector<PanelLayout> layouts;   // its panels' placement in the canvas
+  std::vector<PanelLayout> layouts;   // its panels' placement in the canvas, in canvas pixels
   float originX = 0, originY = 0;     // the canvas's top-left on the screen
   std::string error;                  // why nothing is drawn
-  double drawMs = 0.0;
+  // Level of detail while the event moves (playing, scrubbing, stepping fast): the coarse scene
+  // drawn at `scale` of the window's pixels, the scale adapted to keep a draw near its budget;
+  // once the event has stood still for kSettleSeconds the full scene is drawn at full size.
+  bool adaptive = true;               // off in scripts: screenshots show the full scene
+  double scale = 1.0;
+  double drawMs = 0.0;                // the last canvas draw, GL finished
+  std::uint64_t lastEvent = ~0ull;
+  double lastMove = -1e9;             // ImGui time of the last change of event
+  std::string drawnKey;               // what the canvas holds: nothing changed, nothing drawn
 };
 
 struct CompareWindowState {
@@ -81,6 +90,8 @@ class ViewerApp {
   DialogState dialogs;
   std::vector<std::string> nodeLines;    // what the node window drew last
   std::vector<std::string> searchLines;  // what the search window drew last
+  SearchSummary search;                   // the search window's content, and the step it is for
+  std::pair<const void*, std::uint64_t> searchFor{nullptr, ~0ull};
   bool quitRequested = false;
 
  private:

@@ -1,8 +1,13 @@
 // The map window: the scene of the current event drawn by the shared renderer into a canvas,
 // with pan (drag), zoom (wheel, about the cursor), fit, panel arrangement, layer toggles, hover
 // details, click to select, and the cursor's world position and cost in every map.
+#ifndef GL_GLEXT_PROTOTYPES
+#define GL_GLEXT_PROTOTYPES 1
+#endif
+#include <GL/glcorearb.h>
 #include <imgui.h>
 
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 
@@ -13,6 +18,8 @@ namespace hyposcope::viewer {
 namespace {
 
 constexpr Rgba kSelectionColor{255, 140, 0, 255};  // the selected node and its back-pointer chain
+constexpr double kSettleSeconds = 0.25;  // still this long: the full scene at full size
+constexpr double kDrawBudgetMs = 15.0;   // what a moving canvas draw may cost
 
 std::vector<Point2> nodePoints(const DebugSession& s, const std::vector<NodeId>& nodes, ContextId c) {
   std::vector<Point2> out;
@@ -115,7 +122,7 @@ void drawReadout(ViewerApp& app) {
 void handleMouse(ViewerApp& app, ImVec2 origin) {
   ViewerDocument& doc = app.doc;
   const ImGuiIO& io = ImGui::GetIO();
-  const double mx = io.MousePos.x - origin.x, my = io.MousePos.y - origin.y;
+  const double mx = (io.MousePos.x - origin.x) * app.map.scale, my = (io.MousePos.y - origin.y) * app.map.scale;
   const auto hit = pickPanel(app.map.layouts, mx, my);
   Selection& sel = doc.state.selection;
   sel.hovered.reset();
@@ -125,7 +132,8 @@ void handleMouse(ViewerApp& app, ImVec2 origin) {
   }
   sel.cursorWorld = hit->world;
   sel.cursorPanel = hit->panel;
-  const double scale = app.map.layouts[hit->panel].transform.scale;
+  // Pixels per metre on the screen (the canvas may be drawn smaller than it is shown).
+  const double scale = app.map.layouts[hit->panel].transform.scale / app.map.scale;
   const Eigen::Vector2d world(hit->world.x, hit->world.y);
   if (io.MouseWheel != 0.0f) doc.camera.zoomAt(world, std::pow(1.2, io.MouseWheel));
   if (ImGui::IsMouseDragging(ImGuiMouseButton_Left, 2.0f)) doc.camera.pan({io.MouseDelta.x, io.MouseDelta.y}, scale);
@@ -181,33 +189,61 @@ void drawMapWindow(ViewerApp& app, const WindowRect* tile) {
   const ImVec2 avail = ImGui::GetContentRegionAvail();
   const int w = std::max(16, static_cast<int>(avail.x));
   const int h = std::max(16, static_cast<int>(avail.y - ImGui::GetTextLineHeightWithSpacing()));
-  auto built = doc.currentScene();
-  app.map.layouts.clear();
+  MapWindowState& m = app.map;
+  const double now = ImGui::GetTime();
+  if (doc.current() != m.lastEvent) m.lastEvent = doc.current(), m.lastMove = now;
+  const bool moving = m.adaptive && (doc.playback.playing() || now - m.lastMove < kSettleSeconds);
+  auto built = doc.currentScene(moving);
   if (!built) {
-    app.map.error = built.error().message;
+    m.layouts.clear();
+    m.error = built.error().message;
     ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(1.0f, 0.55f, 0.45f, 1.0f));
-    ImGui::TextWrapped("%s", app.map.error.c_str());
+    ImGui::TextWrapped("%s", m.error.c_str());
     ImGui::PopStyleColor();
     ImGui::End();
     return;
   }
-  app.map.error.clear();
+  m.error.clear();
   if (!doc.camera.fitted()) {
     if (const auto b = worldBounds(**built)) doc.camera.fit(*b);
   }
-  app.map.shown = arrangeScene(**built, doc.camera, doc.layers, w, h);
-  addSelectionLayers(doc, app.map.shown);
-  if (auto r = app.map.canvas.draw(app.renderer, app.map.shown, w, h); !r) {
-    app.map.error = r.error().message;
-    ImGui::TextWrapped("cannot draw: %s", app.map.error.c_str());
-    ImGui::End();
-    return;
+  if (!moving) {
+    m.scale = 1.0;
+  } else if (m.drawMs > kDrawBudgetMs) {
+    m.scale = std::max(0.35, m.scale * std::sqrt(kDrawBudgetMs / m.drawMs));
+  } else if (m.drawMs < 0.5 * kDrawBudgetMs) {
+    m.scale = std::min(1.0, m.scale * 1.15);
   }
-  app.map.layouts = layoutPanels(app.map.shown, w, h);
+  const int cw = std::max(16, static_cast<int>(w * m.scale)), ch = std::max(16, static_cast<int>(h * m.scale));
+  // Draw only when something the canvas shows changed.
+  char key[256];
+  const auto region = doc.camera.region(panelAreaAspect(**built, 0, cw, ch));
+  std::snprintf(key, sizeof key, "%llu %d %d %.9g %.9g %.9g %.9g %d %u %d %d %.3g %.3g %.3g %d",
+                static_cast<unsigned long long>(doc.sceneVersion()), cw, ch, region.minX, region.minY, region.maxX,
+                region.maxY, doc.state.selection.node ? static_cast<int>(*doc.state.selection.node) : -1,
+                doc.state.selection.context, static_cast<int>(moving), static_cast<int>(doc.layers.legend),
+                doc.layers.mapOpacity[0], doc.layers.mapOpacity[1], doc.layers.mapOpacity[2],
+                static_cast<int>(doc.layers.hiddenNames().size()));
+  if (m.drawnKey != key || m.canvas.texture() == 0) {
+    m.shown = arrangeScene(**built, doc.camera, doc.layers, cw, ch);
+    addSelectionLayers(doc, m.shown);
+    const auto t0 = std::chrono::steady_clock::now();
+    if (auto r = m.canvas.draw(app.renderer, m.shown, cw, ch); !r) {
+      m.error = r.error().message;
+      m.drawnKey.clear();
+      ImGui::TextWrapped("cannot draw: %s", m.error.c_str());
+      ImGui::End();
+      return;
+    }
+    if (moving) glFinish();  // the draw's true cost steers the scale
+    m.drawMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    m.layouts = layoutPanels(m.shown, cw, ch);
+    m.drawnKey = key;
+  }
   const ImVec2 origin = ImGui::GetCursorScreenPos();
-  app.map.originX = origin.x;
-  app.map.originY = origin.y;
-  ImGui::Image(reinterpret_cast<ImTextureID>(static_cast<std::uintptr_t>(app.map.canvas.texture())),
+  m.originX = origin.x;
+  m.originY = origin.y;
+  ImGui::Image(reinterpret_cast<ImTextureID>(static_cast<std::uintptr_t>(m.canvas.texture())),
                ImVec2(static_cast<float>(w), static_cast<float>(h)), ImVec2(0, 1), ImVec2(1, 0));
   if (ImGui::IsItemHovered()) {
     handleMouse(app, origin);

@@ -23,7 +23,12 @@ void drawSearchWindow(ViewerApp& app, const WindowRect* tile) {
     ImGui::End();
     return;
   }
-  const SearchSummary sum = summarizeSearch(*s, *st, 8);
+  // OPEN and the status counts scan every node: once per event, not once per frame.
+  if (app.searchFor != std::pair{static_cast<const void*>(s), st->step()}) {
+    app.search = summarizeSearch(*s, *st, 8);
+    app.searchFor = {s, st->step()};
+  }
+  const SearchSummary& sum = app.search;
   auto line = [&](const std::string& text) {
     ImGui::TextUnformatted(text.c_str());
     app.searchLines.push_back(text);

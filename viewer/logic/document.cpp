@@ -103,8 +103,10 @@ bool ViewerDocument::replan(std::optional<Mode> mode) {
 
 void ViewerDocument::adopt(DebugSession session, std::string label, std::optional<Problem> planned) {
   state_.reset();
-  scene_ = nullptr;
-  sceneKey_.reset();
+  scene_ = {nullptr, nullptr};
+  sceneKey_ = {};
+  coarseBuilder_.reset();
+  ++sceneVersion_;
   playback.pause();
   closeCompare();
   session_ = std::make_unique<DebugSession>(std::move(session));
@@ -198,22 +200,33 @@ TraceViewOptions ViewerDocument::viewOptions() const {
   return o;
 }
 
-Result<const Scene*> ViewerDocument::currentScene() {
+Result<const Scene*> ViewerDocument::currentScene(bool coarse) {
   if (!session_) return makeError(ErrorKind::Invalid, "open a trace or a problem (File > Open, or drop a file here)");
   if (session_->size() == 0) return makeError(ErrorKind::Invalid, "waiting for the first event");
   if (session_->problemError() != nullptr && session_->problem() == nullptr) return *session_->problemError();
-  const TraceViewOptions o = viewOptions();
+  TraceViewOptions o = viewOptions();
+  const std::size_t which = coarse ? 1 : 0;
   SceneKey key{current(), o.hidden, o.panels};
-  if (scene_ != nullptr && sceneKey_ == key) return scene_;
-  auto r = session_->scene(current(), o);
+  if (scene_[which] != nullptr && sceneKey_[which] == key) return scene_[which];
+  Result<const Scene*> r = makeError(ErrorKind::Invalid, "no scene");
+  if (!coarse) {
+    r = session_->scene(current(), o);
+  } else {
+    const TraceState* st = currentState();
+    if (st == nullptr) return makeError(ErrorKind::Invalid, status);
+    if (!coarseBuilder_) coarseBuilder_.emplace(session_->sceneSource());
+    o.curveSampleSpacing = kCoarseSampleSpacing;
+    r = coarseBuilder_->update(*st, o);
+  }
+  ++sceneVersion_;
   if (!r) {
-    scene_ = nullptr;
-    sceneKey_.reset();
+    scene_[which] = nullptr;
+    sceneKey_[which].reset();
     return r;
   }
-  scene_ = *r;
-  sceneKey_ = std::move(key);
-  return scene_;
+  scene_[which] = *r;
+  sceneKey_[which] = std::move(key);
+  return scene_[which];
 }
 
 std::string ViewerDocument::title() const {

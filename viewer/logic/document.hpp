@@ -5,6 +5,7 @@
 // becomes a message, and the session that was open stays open.
 #pragma once
 
+#include <array>
 #include <filesystem>
 #include <memory>
 #include <optional>
@@ -74,7 +75,12 @@ class ViewerDocument {
   // The state at the current event (cached until it moves); nullptr without events.
   [[nodiscard]] const TraceState* currentState();
   // The scene at the current event with the map view's panels and layers; an error says why not.
-  [[nodiscard]] Result<const Scene*> currentScene();
+  // `coarse`: primitives sampled every kCoarseSampleSpacing m (a few times fewer segments), from
+  // a builder of its own so both stay incremental; the map view draws it while the event moves.
+  [[nodiscard]] Result<const Scene*> currentScene(bool coarse = false);
+  // Changes whenever currentScene() built something new (either builder).
+  [[nodiscard]] std::uint64_t sceneVersion() const { return sceneVersion_; }
+  static constexpr double kCoarseSampleSpacing = 1.6;
   [[nodiscard]] TraceViewOptions viewOptions() const;
   [[nodiscard]] const std::optional<Result<TraceDiff>>& diff() const { return diff_; }
   [[nodiscard]] std::string title() const;
@@ -118,8 +124,10 @@ class ViewerDocument {
     std::vector<ScenePanelSpec> panels;
     bool operator==(const SceneKey&) const = default;
   };
-  std::optional<SceneKey> sceneKey_;
-  const Scene* scene_ = nullptr;
+  std::array<std::optional<SceneKey>, 2> sceneKey_;  // fine, coarse
+  std::array<const Scene*, 2> scene_{nullptr, nullptr};
+  std::optional<TraceSceneBuilder> coarseBuilder_;
+  std::uint64_t sceneVersion_ = 0;
 };
 
 }  // namespace hyposcope::viewer
