@@ -155,6 +155,27 @@ TEST_F(DocumentTest, PlansLiveFollowsTheGrowingTraceAndBookmarksPersist) {
   EXPECT_GE(d.session()->size(), seenBefore);
   EXPECT_EQ(d.events.rowCount(), d.session()->size());
   ASSERT_TRUE(d.currentScene().ok());
+  // While the event moves the map draws the coarse scene: the same layers, fewer segments.
+  auto segments = [](const Scene& scene) {
+    std::size_t n = 0;
+    for (const Panel& panel : scene.panels) {
+      for (const Layer& l : panel.layers) {
+        if (const auto* lines = std::get_if<PolylineLayer>(&l.content)) n += lines->segmentCount();
+      }
+    }
+    return n;
+  };
+  const std::size_t fine = segments(**d.currentScene());
+  const std::uint64_t version = d.sceneVersion();
+  const auto coarse = d.currentScene(true);
+  ASSERT_TRUE(coarse.ok());
+  EXPECT_GT(d.sceneVersion(), version);
+  EXPECT_LT(segments(**coarse), fine);
+  EXPECT_GT(segments(**coarse), fine / 10);
+  EXPECT_EQ((*coarse)->panels.size(), (*d.currentScene())->panels.size());
+  const std::uint64_t unchanged = d.sceneVersion();
+  (void)d.currentScene(true);
+  EXPECT_EQ(d.sceneVersion(), unchanged) << "the same event and options: nothing built";
   // Run to the first graph revision from the start, as a person would with R.
   d.perform(Action::First);
   d.perform(Action::NextRevision);

@@ -70,7 +70,7 @@ struct PanelArrangement {
 struct LayerVisibility {
   std::array<bool, kTraceLayerKinds.size()> shown = allShown();
   std::array<float, 3> mapOpacity{1.0f, 0.6f, 0.6f};  // primary, secondary, tertiary (overlay)
-  bool legend = true;
+  bool legend = false;  // in a window-sized panel it hides a third of the map; Layers turns it on
 
   [[nodiscard]] static std::array<bool, kTraceLayerKinds.size()> allShown() {
     std::array<bool, kTraceLayerKinds.size()> a{};
