@@ -30,6 +30,8 @@ Datasets:
   demo              the bundled demo dataset (datasets/demo): one drive, 4 problems, 3 maps each
   field221          the bundled benchmark (datasets/field221): 221 problems from 8 drives over
                     seeded 120 m x 120 m fields, 3 maps each
+  drift221          field221 with misregistered older maps (perception.bias_shift and
+                    bias_rotation: a systematic drift that grows with a map's age)
 
 Importers (the map is the ground truth; the perception model makes the successive maps):
   --from-map FILE   a ROS map_server YAML (+ PGM/PNG image) or a Moving AI .map
@@ -200,14 +202,17 @@ int runGen(const Argv& argv) {
       if (args.has(flag)) return usageError("gen", std::string("--") + flag + " needs --from-map");
     }
     if (args.positional().size() != 1)
-      return usageError("gen", "expected a dataset NAME (demo, field221) or --from-map");
+      return usageError("gen", "expected a dataset NAME (demo, field221, drift221) or --from-map");
     name = args.positional()[0];
     if (name == "demo") {
       params = demoParams();
     } else if (name == "field221") {
       params = field221Params();
+    } else if (name == "drift221") {
+      params = drift221Params();
     } else {
-      return usageError("gen", "unknown dataset '" + name + "': expected demo or field221");
+      return usageError("gen",
+                        "unknown dataset '" + name + "': expected demo, field221 or drift221");
     }
   }
   const auto seed = args.integer("seed");

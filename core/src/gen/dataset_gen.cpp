@@ -46,6 +46,15 @@ GeneratorParams field221Params() {
   return g;
 }
 
+GeneratorParams drift221Params() {
+  // docs/datasets.md, "drift221": how the bias was chosen (before any planning on the data).
+  GeneratorParams g = field221Params();
+  g.name = "drift221";
+  g.perception.biasShift = g.perception.shiftSigma;
+  g.perception.biasRotation = g.perception.rotationSigma;
+  return g;
+}
+
 Result<DatasetIndex> generateDataset(const GeneratorParams& params,
                                      const std::filesystem::path& folder, std::ostream* progress) {
   GenerateOptions options;

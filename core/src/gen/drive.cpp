@@ -52,21 +52,42 @@ std::string cycleName(int drive, int cycle) {
   return os.str();
 }
 
+DriftBias drawDriftBias(std::uint64_t seed) {
+  // Its own stream: the random walk's draws, and so every dataset made without bias, stay as
+  // they were before the bias existed.
+  Rng rng = Rng::derive(seed, 0xB1A5);
+  DriftBias b;
+  b.shiftSign = rng.chance(0.5) ? 1.0 : -1.0;
+  b.rotationSign = rng.chance(0.5) ? 1.0 : -1.0;
+  return b;
+}
+
+void stepDrift(const PerceptionParams& p, Rng& walk, const DriftBias& bias, double heading,
+               Pose2& drift) {
+  drift.x += walk.normal(0.0, p.shiftSigma);
+  drift.y += walk.normal(0.0, p.shiftSigma);
+  drift.yaw += walk.normal(0.0, p.rotationSigma);
+  if (p.biasShift != 0.0) {
+    drift.x += bias.shiftSign * p.biasShift * std::cos(heading);
+    drift.y += bias.shiftSign * p.biasShift * std::sin(heading);
+  }
+  if (p.biasRotation != 0.0) drift.yaw += bias.rotationSign * p.biasRotation;
+}
+
 std::vector<DriveCycle> planDrive(const Route& route, const GeneratorParams& params,
                                   std::uint64_t driveSeed) {
   const double length = routeLength(route);
   Rng driftRng = Rng::derive(driveSeed, 0xD21F7);
+  const DriftBias bias = drawDriftBias(driveSeed);
   Pose2 drift;
   std::vector<DriveCycle> out;
   for (int c = 0; c < params.drive.cycles; ++c) {
     const double s = params.drive.firstCycleAt + c * params.drive.cycleSpacing;
     if (s > length - params.drive.goalAheadMin) break;
-    if (c > 0) {  // state estimation drifts as a random walk between cycles
-      drift.x += driftRng.normal(0.0, params.perception.shiftSigma);
-      drift.y += driftRng.normal(0.0, params.perception.shiftSigma);
-      drift.yaw += driftRng.normal(0.0, params.perception.rotationSigma);
-    }
-    out.push_back({alongRoute(route, s), drift, s});
+    const Pose2 robot = alongRoute(route, s);
+    // State estimation drifts between cycles: a random walk, plus the bias when set.
+    if (c > 0) stepDrift(params.perception, driftRng, bias, robot.yaw, drift);
+    out.push_back({robot, drift, s});
   }
   return out;
 }
@@ -249,6 +270,7 @@ nlohmann::json paramsToJson(const GeneratorParams& params) {
   nlohmann::json j = nlohmann::json::object();
   for (const auto& s : generatorParamSpecs()) {
     const double v = s.get(params);
+    if (s.omittedWhenZero && v == 0.0) continue;
     if (s.integer) {
       j[s.name] = static_cast<long long>(v);
     } else {

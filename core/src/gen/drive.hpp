@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "hyposcope/base/rng.hpp"
 #include "hyposcope/gen/generator.hpp"
 
 namespace hyposcope::gen {
@@ -32,8 +33,20 @@ struct DriveCycle {
   Pose2 drift;     // state-estimation error of this cycle's map
   double s = 0.0;  // m along the route
 };
+// The signs of the drift's systematic part (perception.bias_shift, bias_rotation), drawn once
+// per drive or scenario row from its seed.
+struct DriftBias {
+  double shiftSign = 1.0;     // +1: the estimate runs ahead along the heading, -1: behind
+  double rotationSign = 1.0;  // +1: it turns left, -1: right
+};
+[[nodiscard]] DriftBias drawDriftBias(std::uint64_t seed);
+// One cycle of drift: the random walk's step (shift_sigma, rotation_sigma) and the bias, whose
+// shift points along `heading` (the robot's, rad).
+void stepDrift(const PerceptionParams& params, Rng& walk, const DriftBias& bias, double heading,
+               Pose2& drift);
+
 // Cycles at s = firstCycleAt + c * cycleSpacing while a goal goalAheadMin ahead still fits on the
-// route, at most drive.cycles; the drift is a random walk from zero at cycle 0.
+// route, at most drive.cycles; the drift is a random walk from zero at cycle 0 (plus the bias).
 [[nodiscard]] std::vector<DriveCycle> planDrive(const Route& route, const GeneratorParams& params,
                                                 std::uint64_t driveSeed);
 

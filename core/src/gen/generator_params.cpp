@@ -118,6 +118,16 @@ const std::vector<GeneratorParamSpec>& generatorParamSpecs() {
     s.push_back(spec(
         "perception.rotation_sigma", "rad", 0, 1, &G::perception, &PerceptionParams::rotationSigma,
         "state-estimation random walk: rotation per cycle about the robot (normal sigma)"));
+    s.push_back(spec("perception.bias_shift", "m", 0, 100, &G::perception,
+                     &PerceptionParams::biasShift,
+                     "misregistration: systematic drift along the robot's heading per cycle "
+                     "(sign drawn per drive; 0 = off)"));
+    s.back().omittedWhenZero = true;
+    s.push_back(spec("perception.bias_rotation", "rad", 0, 1, &G::perception,
+                     &PerceptionParams::biasRotation,
+                     "misregistration: systematic drift rotation about the robot per cycle "
+                     "(sign drawn per drive; 0 = off)"));
+    s.back().omittedWhenZero = true;
     s.push_back(spec("perception.footprint_clear", "m", 0, 100, &G::perception,
                      &PerceptionParams::footprintClear,
                      "obstacles within this distance of the robot are cleared (0 = off)"));

@@ -111,15 +111,13 @@ Result<void> scenarioProblems(const GeneratorParams& params, const ImportSource&
     // Cycles oldest first, drift a random walk from the oldest map.
     const std::uint64_t seed = Rng::derive(params.seed, 0x5CE7, row).next();
     Rng driftRng = Rng::derive(seed, 0xD21F7);
+    const gen::DriftBias bias = gen::drawDriftBias(seed);
     std::vector<gen::DriveCycle> cycles;
     Pose2 drift;
     for (int c = 0; c < hyps; ++c) {
-      if (c > 0) {
-        drift.x += driftRng.normal(0.0, params.perception.shiftSigma);
-        drift.y += driftRng.normal(0.0, params.perception.shiftSigma);
-        drift.yaw += driftRng.normal(0.0, params.perception.rotationSigma);
-      }
-      cycles.push_back({views[static_cast<std::size_t>(hyps - 1 - c)], drift, 0.0});
+      const Pose2& view = views[static_cast<std::size_t>(hyps - 1 - c)];
+      if (c > 0) gen::stepDrift(params.perception, driftRng, bias, view.yaw, drift);
+      cycles.push_back({view, drift, 0.0});
     }
     const std::string id = scenarioName(row);
     std::vector<CostMap> perceived;

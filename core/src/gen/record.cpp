@@ -70,6 +70,10 @@ Result<void> readParams(const RecordReader& r, const json& j, GeneratorParams& p
     declared.insert(spec.name);
     // Parameter names hold dots, so they are members of "params", not nested objects.
     const auto it = (*obj)->find(spec.name);
+    if (it == (*obj)->end() && spec.omittedWhenZero) {
+      spec.set(params, 0.0);  // a record written before the parameter existed, or with it off
+      continue;
+    }
     if (it == (*obj)->end()) return r.fail("params." + spec.name, "missing");
     if (!it->is_number()) return r.fail("params." + spec.name, "expected a number");
     if (auto s = setGeneratorParam(params, spec.name, it->get<double>()); !s.ok())

@@ -64,6 +64,12 @@ struct PerceptionParams {
   double radiusSigma = 0.15;       // m, per-cycle erosion/dilation of each obstacle
   double shiftSigma = 0.25;        // m, per-cycle state-estimation shift of older maps
   double rotationSigma = 0.010;    // rad, per-cycle state-estimation rotation of older maps
+  // Misregistration: the systematic part of the drift (odometry bias), so that a map's
+  // displacement against a newer one grows linearly with its age. Per cycle the estimate moves
+  // this far along the robot's heading and turns this much about the robot; the two signs are
+  // drawn once per drive (per scenario row for imports). 0 = off (docs/datasets.md).
+  double biasShift = 0.0;     // m per cycle
+  double biasRotation = 0.0;  // rad per cycle
   // Cells within this distance of the robot are cleared of obstacles (the robot stands on them,
   // as costmap_2d's footprint clearing does). 0 = off.
   double footprintClear = 0.0;  // m
@@ -111,6 +117,9 @@ struct GeneratorParamSpec {
   bool integer = false;
   std::function<double(const GeneratorParams&)> get;
   std::function<void(GeneratorParams&, double)> set;
+  // Added after generator.json version 2 was fixed: a record without it was made with the
+  // value 0, and the value is written only when it is not 0, so older records stay as they are.
+  bool omittedWhenZero = false;
 };
 [[nodiscard]] const std::vector<GeneratorParamSpec>& generatorParamSpecs();
 // Sets one parameter by name after checking its range; the error names the parameter.
@@ -170,9 +179,12 @@ struct GenerateOptions {
                                                    const std::filesystem::path& folder,
                                                    const GenerateOptions& options);
 
-// The parameters of the bundled datasets (datasets/demo, datasets/field221).
+// The parameters of the bundled datasets (datasets/demo, datasets/field221, datasets/drift221).
 [[nodiscard]] GeneratorParams demoParams();
 [[nodiscard]] GeneratorParams field221Params();
+// field221 with misregistered older maps (the odometry bias above); everything else, the seed
+// included, as field221.
+[[nodiscard]] GeneratorParams drift221Params();
 
 // ---- Importers: a map file as ground truth.
 struct ImportSource {

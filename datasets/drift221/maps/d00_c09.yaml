@@ -1,0 +1,9 @@
+# written by hyposcope; see docs/formats.md, "ROS maps"
+image: "d00_c09.png"
+mode: raw
+resolution: 0.25
+origin: [-4.177365842478925, 4.044849820585467, -0.0785479576900162]
+negate: 0
+occupied_thresh: 0.65
+free_thresh: 0.196
+hyposcope_raw_costs: 1  # pixel values are hyposcope costs 0..255, not occupancy 0..100

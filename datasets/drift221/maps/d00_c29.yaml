@@ -1,0 +1,9 @@
+# written by hyposcope; see docs/formats.md, "ROS maps"
+image: "d00_c29.png"
+mode: raw
+resolution: 0.25
+origin: [-6.060498008394287, 19.88339107363266, -0.25507230994841057]
+negate: 0
+occupied_thresh: 0.65
+free_thresh: 0.196
+hyposcope_raw_costs: 1  # pixel values are hyposcope costs 0..255, not occupancy 0..100

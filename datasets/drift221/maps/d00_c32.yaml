@@ -1,0 +1,9 @@
+# written by hyposcope; see docs/formats.md, "ROS maps"
+image: "d00_c32.png"
+mode: raw
+resolution: 0.25
+origin: [-3.982116976665421, 25.204266053610176, -0.28168442233221047]
+negate: 0
+occupied_thresh: 0.65
+free_thresh: 0.196
+hyposcope_raw_costs: 1  # pixel values are hyposcope costs 0..255, not occupancy 0..100

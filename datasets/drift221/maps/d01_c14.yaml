@@ -1,0 +1,9 @@
+# written by hyposcope; see docs/formats.md, "ROS maps"
+image: "d01_c14.png"
+mode: raw
+resolution: 0.25
+origin: [-6.233870054563715, 5.9279640569153695, -0.09732832392357806]
+negate: 0
+occupied_thresh: 0.65
+free_thresh: 0.196
+hyposcope_raw_costs: 1  # pixel values are hyposcope costs 0..255, not occupancy 0..100

@@ -1,0 +1,9 @@
+# written by hyposcope; see docs/formats.md, "ROS maps"
+image: "d03_c05.png"
+mode: raw
+resolution: 0.25
+origin: [2.7084011659999603, -0.5226828315928491, 0.04968637738580961]
+negate: 0
+occupied_thresh: 0.65
+free_thresh: 0.196
+hyposcope_raw_costs: 1  # pixel values are hyposcope costs 0..255, not occupancy 0..100

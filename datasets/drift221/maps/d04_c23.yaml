@@ -1,0 +1,9 @@
+# written by hyposcope; see docs/formats.md, "ROS maps"
+image: "d04_c23.png"
+mode: raw
+resolution: 0.25
+origin: [-21.33398183545588, 11.027063232766666, -0.20352251247507913]
+negate: 0
+occupied_thresh: 0.65
+free_thresh: 0.196
+hyposcope_raw_costs: 1  # pixel values are hyposcope costs 0..255, not occupancy 0..100

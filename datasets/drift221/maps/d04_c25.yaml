@@ -1,0 +1,9 @@
+# written by hyposcope; see docs/formats.md, "ROS maps"
+image: "d04_c25.png"
+mode: raw
+resolution: 0.25
+origin: [-22.828132099881696, 13.240522850152516, -0.22293852769132508]
+negate: 0
+occupied_thresh: 0.65
+free_thresh: 0.196
+hyposcope_raw_costs: 1  # pixel values are hyposcope costs 0..255, not occupancy 0..100

@@ -1,0 +1,9 @@
+# written by hyposcope; see docs/formats.md, "ROS maps"
+image: "d05_c20.png"
+mode: raw
+resolution: 0.25
+origin: [-5.492491500115549, 12.444574529800727, -0.18279785641281143]
+negate: 0
+occupied_thresh: 0.65
+free_thresh: 0.196
+hyposcope_raw_costs: 1  # pixel values are hyposcope costs 0..255, not occupancy 0..100

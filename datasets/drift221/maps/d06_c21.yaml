@@ -1,0 +1,9 @@
+# written by hyposcope; see docs/formats.md, "ROS maps"
+image: "d06_c21.png"
+mode: raw
+resolution: 0.25
+origin: [-14.746705002984296, 24.78620674675512, -0.31917830583276136]
+negate: 0
+occupied_thresh: 0.65
+free_thresh: 0.196
+hyposcope_raw_costs: 1  # pixel values are hyposcope costs 0..255, not occupancy 0..100

@@ -1,0 +1,9 @@
+# written by hyposcope; see docs/formats.md, "ROS maps"
+image: "d06_c30.png"
+mode: raw
+resolution: 0.25
+origin: [-20.831066917336198, 38.51792081462383, -0.3695169056519973]
+negate: 0
+occupied_thresh: 0.65
+free_thresh: 0.196
+hyposcope_raw_costs: 1  # pixel values are hyposcope costs 0..255, not occupancy 0..100
