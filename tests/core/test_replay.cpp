@@ -184,7 +184,10 @@ TEST(Replay, KeyframesDoNotChangeAnyState) {
 }
 
 TEST(Replay, InsideARerouteTheSubSearchIsOnTheStack) {
-  const Problem p = randomProblem(12, 3);
+  Problem p = randomProblem(12, 3);
+  // Stepping into a reroute needs its expansions as events: the forward sub-search records them,
+  // a backward-search reroute (the default) records only its start and result.
+  p.planner.goalReroutes = RerouteSearch::Forward;
   const EngineRun run = runEngine(p, Mode::GEH);
   const Trace trace = traceOf(p, run.events);
   Replay replay(trace);

@@ -318,6 +318,7 @@ Result<ControlSet> ControlSet::fromPrimitives(std::vector<Primitive> primitives)
     }
     p.id = static_cast<std::uint16_t>(i);
     set.byHeading_[p.startHeading].push_back(p.id);
+    set.byEndHeading_[p.endHeading].push_back(p.id);
   }
   set.primitives_ = std::move(primitives);
   return set;

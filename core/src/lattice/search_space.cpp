@@ -202,6 +202,31 @@ bool SearchSpace::isGoal(const LatticeState& s) const {
   return angleDiff(p.yaw, *m.goal.heading) <= m.goal.headingTolerance + 1e-9;
 }
 
+std::vector<LatticeState> SearchSpace::goalStates() const {
+  const Impl& m = *impl_;
+  const double sp = m.lattice.spacing;
+  const double tol = m.goal.positionTolerance;
+  const auto i0 = static_cast<std::int64_t>(std::floor((m.goal.x - tol - m.start.x) / sp));
+  const auto i1 = static_cast<std::int64_t>(std::ceil((m.goal.x + tol - m.start.x) / sp));
+  const auto j0 = static_cast<std::int64_t>(std::floor((m.goal.y - tol - m.start.y) / sp));
+  const auto j1 = static_cast<std::int64_t>(std::ceil((m.goal.y + tol - m.start.y) / sp));
+  const std::int64_t limit = std::int64_t{1} << 22;
+  std::vector<LatticeState> out;
+  for (std::int64_t j = std::max(j0, -limit); j <= std::min(j1, limit); ++j) {
+    for (std::int64_t i = std::max(i0, -limit); i <= std::min(i1, limit); ++i) {
+      for (int h = 0; h < kNumHeadings; ++h) {
+        LatticeState s{static_cast<std::int32_t>(i), static_cast<std::int32_t>(j), static_cast<std::uint8_t>(h), 0};
+        if (!isGoal(s)) continue;
+        for (std::size_t v = 0; v < m.levels(); ++v) {
+          s.speed = static_cast<std::uint8_t>(v);
+          out.push_back(s);
+        }
+      }
+    }
+  }
+  return out;
+}
+
 bool SearchSpace::goalReachableInPrimary() const {
   const Impl& m = *impl_;
   const double sp = m.lattice.spacing;

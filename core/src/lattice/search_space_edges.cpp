@@ -80,7 +80,71 @@ void fillEdge(const SearchSpaceState& m, const Primitive& p, const PrimitiveData
   e.verdict = (check.mask != 0 && e.feasibleMask == 0) ? EdgeVerdict::Kinodynamic : EdgeVerdict::Kept;
 }
 
+// checkSwath for one hypothesis only: whether the swath at s is inside the grid and free in h,
+// and its costliest cell there.
+struct SwathCheckIn {
+  bool usable = false;  // inside the grid and collision-free in h
+  std::uint8_t maxCost = 0;
+};
+
+SwathCheckIn checkSwathIn(const SearchSpaceState& m, const PrimitiveData& d, const LatticeState& s, std::size_t h) {
+  SwathCheckIn r;
+  if (!m.cellOf(s)) return r;
+  const CellIndex c = m.latticeCell(s);
+  if (!m.boxInside(c, d.minDx, d.maxDx, d.minDy, d.maxDy)) return r;
+  const std::uint8_t* layer = m.effective[h].data() + m.frame.index(c.x, c.y);
+  for (const std::int32_t off : d.centres) {
+    if (layer[off] == kBlockedCost) return r;
+  }
+  std::uint8_t worst = 0;
+  for (const std::int32_t off : d.cells) worst = std::max(worst, layer[off]);
+  if (worst == kBlockedCost) return r;
+  r.usable = true;
+  r.maxCost = worst;
+  return r;
+}
+
 }  // namespace
+
+void SearchSpace::successorsIn(const LatticeState& s, std::size_t h, std::vector<LatticeEdge>& out) const {
+  const Impl& m = *impl_;
+  out.clear();
+  if (s.heading >= kNumHeadings || s.speed >= m.levels() || h >= m.effective.size()) return;
+  const auto levels = static_cast<std::uint8_t>(m.levels());
+  for (const std::uint16_t id : m.controls.idsFrom(s.heading)) {
+    const PrimitiveData& d = m.primitives[id];
+    const SwathCheckIn check = checkSwathIn(m, d, s, h);
+    if (!check.usable) continue;
+    const Primitive& p = m.controls.at(id);
+    for (std::uint8_t v1 = 0; v1 < levels; ++v1) {
+      if (!d.freeTerrain[s.speed * m.levels() + v1].feasible) continue;
+      const EdgeKinematics k = kinematicsIn(m, d, s.speed, v1, check.maxCost);
+      if (!k.feasible) continue;
+      out.push_back({s, LatticeState{s.x + p.dx, s.y + p.dy, p.endHeading, v1}, id, k.duration});
+    }
+  }
+}
+
+void SearchSpace::predecessorsIn(const LatticeState& t, std::size_t h, std::vector<LatticeEdge>& out) const {
+  const Impl& m = *impl_;
+  out.clear();
+  if (t.heading >= kNumHeadings || t.speed >= m.levels() || h >= m.effective.size()) return;
+  const auto levels = static_cast<std::uint8_t>(m.levels());
+  for (const std::uint16_t id : m.controls.idsInto(t.heading)) {
+    const Primitive& p = m.controls.at(id);
+    const PrimitiveData& d = m.primitives[id];
+    LatticeState from{t.x - p.dx, t.y - p.dy, p.startHeading, 0};
+    const SwathCheckIn check = checkSwathIn(m, d, from, h);  // the swath does not depend on speed
+    if (!check.usable) continue;
+    for (std::uint8_t v0 = 0; v0 < levels; ++v0) {
+      if (!d.freeTerrain[v0 * m.levels() + t.speed].feasible) continue;
+      const EdgeKinematics k = kinematicsIn(m, d, v0, t.speed, check.maxCost);
+      if (!k.feasible) continue;
+      from.speed = v0;
+      out.push_back({from, t, id, k.duration});
+    }
+  }
+}
 
 void SearchSpace::successors(const LatticeState& s, std::vector<EdgeEval>& out) const {
   const Impl& m = *impl_;

@@ -21,6 +21,21 @@ Result<UnknownPolicy> parseUnknownPolicy(std::string_view name) {
   return makeError(ErrorKind::Invalid, "unknown policy '" + std::string(name) + "': expected lethal, free or costly");
 }
 
+std::string_view rerouteSearchName(RerouteSearch r) {
+  switch (r) {
+    case RerouteSearch::Backward: return "backward";
+    case RerouteSearch::Forward: return "forward";
+  }
+  return "?";
+}
+
+Result<RerouteSearch> parseRerouteSearch(std::string_view name) {
+  for (RerouteSearch r : {RerouteSearch::Backward, RerouteSearch::Forward}) {
+    if (rerouteSearchName(r) == name) return r;
+  }
+  return makeError(ErrorKind::Invalid, "reroute search '" + std::string(name) + "': expected backward or forward");
+}
+
 std::string_view modeName(Mode m) {
   switch (m) {
     case Mode::SH: return "sh";

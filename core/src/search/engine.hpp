@@ -9,9 +9,11 @@
 #pragma once
 
 #include <chrono>
+#include <memory>
 #include <unordered_map>
 #include <vector>
 
+#include "backward_search.hpp"
 #include "emitter.hpp"
 #include "hyposcope/search/planner.hpp"
 #include "hyposcope/lattice/search_space.hpp"
@@ -63,6 +65,10 @@ class Engine {
   void historyOf(std::size_t h, NodeId n, GoalRecord& record) const;
   RerouteResult reroute(std::size_t h, NodeId fromNode, const LatticeState& from,
                         std::optional<LatticeState> target, NodeId targetNode);
+  // A reroute to the goal region answered by hypothesis h's backward search (goal_reroute.cpp).
+  RerouteResult backwardReroute(std::size_t h, NodeId fromNode);
+  // When one reroute must stop: its share (reroute_time_share) of the time left.
+  [[nodiscard]] std::chrono::steady_clock::time_point rerouteDeadline() const;
   // Reroutes from the divergence point `chain[0]`; when the vehicle cannot get around from there
   // (typically: too fast, too close to the obstacle, and the lattice has no reverse), retries from
   // ancestors chain[k] at least one and two stopping-plus-turning distances further back.
@@ -93,6 +99,7 @@ class Engine {
   std::vector<RerouteResult> segments_;  // PEH reroute segments, referenced by Node::hSegment
   std::unordered_map<std::uint64_t, std::int32_t> segmentCache_;  // (h, from, target) -> segment
   std::unordered_map<std::uint64_t, RerouteResult> goalRerouteCache_;  // (h, from) -> reroute to the goal
+  std::vector<std::unique_ptr<BackwardSearch>> backward_;  // per hypothesis, made at its first goal reroute
   std::vector<EdgeEval> successors_;
   Node pehScratch_;
 

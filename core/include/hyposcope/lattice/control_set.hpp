@@ -55,11 +55,14 @@ class ControlSet {
   [[nodiscard]] bool empty() const { return primitives_.empty(); }
   [[nodiscard]] const Primitive& at(std::uint16_t id) const { return primitives_.at(id); }
   [[nodiscard]] std::span<const std::uint16_t> idsFrom(int heading) const { return byHeading_.at(heading); }
+  // The primitives that end at `heading`: the inverse control set, for predecessors.
+  [[nodiscard]] std::span<const std::uint16_t> idsInto(int heading) const { return byEndHeading_.at(heading); }
   [[nodiscard]] const std::vector<Primitive>& all() const { return primitives_; }
 
  private:
   std::vector<Primitive> primitives_;
   std::vector<std::vector<std::uint16_t>> byHeading_ = std::vector<std::vector<std::uint16_t>>(kNumHeadings);
+  std::vector<std::vector<std::uint16_t>> byEndHeading_ = std::vector<std::vector<std::uint16_t>>(kNumHeadings);
 };
 
 }  // namespace hyposcope

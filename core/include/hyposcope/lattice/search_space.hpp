@@ -41,6 +41,15 @@ struct EdgeEval {
   [[nodiscard]] bool usableIn(std::size_t h) const { return ((feasibleMask >> h) & 1u) != 0; }
 };
 
+// One edge usable in one hypothesis, with both ends: what searches inside a single hypothesis
+// (reroutes, forwards or backwards from the goal region) need of an edge.
+struct LatticeEdge {
+  LatticeState from;
+  LatticeState to;
+  std::uint16_t primitive = 0;
+  double duration = kInfiniteCost;  // s in that hypothesis
+};
+
 // Which hypotheses' free space the 2D heuristic may pass through.
 enum class FreeSpace : std::uint8_t {
   Primary,      // SH: free in hypothesis 0
@@ -85,6 +94,15 @@ class SearchSpace {
   // including unusable ones with their verdict). Replaces the contents of out; allocates nothing
   // once out has capacity.
   void successors(const LatticeState& s, std::vector<EdgeEval>& out) const;
+  // The edges out of s usable in hypothesis h (collision-free and feasible there), with their
+  // duration in h: successors(s) with only bit h looked at, checking only h's map.
+  void successorsIn(const LatticeState& s, std::size_t h, std::vector<LatticeEdge>& out) const;
+  // The edges into t usable in hypothesis h: the inverse control set (every primitive ending at
+  // t's heading, from every start speed), each checked exactly as the forward edge from its start
+  // is (same swath, same speed profile, so the same duration successors gives it in h).
+  void predecessorsIn(const LatticeState& t, std::size_t h, std::vector<LatticeEdge>& out) const;
+  // Every lattice state inside the goal region, at every speed (the sources of a backward search).
+  [[nodiscard]] std::vector<LatticeState> goalStates() const;
   // The single edge from s along primitive id to end speed index (used by reroutes and revision).
   [[nodiscard]] EdgeEval evaluate(const LatticeState& s, std::uint16_t primitive, std::uint8_t endSpeed) const;
 

@@ -43,6 +43,13 @@ std::string_view modeName(Mode m);  // "sh", "veh", ...
 [[nodiscard]] constexpr bool isMultiHypothesis(Mode m) { return m == Mode::PEH || m == Mode::GEH || m == Mode::GEGRH; }
 [[nodiscard]] Result<Mode> parseMode(std::string_view name);
 
+// How GEH, GEGRH and PEH's goal step reroute to the goal region (docs/algorithms.md, "The
+// reroute search"): one backward search per hypothesis kept for the whole planning call, or a
+// fresh forward sub-search per reroute (the paper's Rerouter, kept to measure against).
+enum class RerouteSearch { Backward, Forward };
+std::string_view rerouteSearchName(RerouteSearch r);
+[[nodiscard]] Result<RerouteSearch> parseRerouteSearch(std::string_view name);
+
 struct PlannerParams {
   Mode mode = Mode::SH;
   double timeLimit = 1.0;         // s of wall-clock (steady clock)
@@ -54,6 +61,7 @@ struct PlannerParams {
   double rerouteTimeShare = 0.25;  // fraction of the remaining time one reroute may use
   std::int64_t rerouteMaxExpansions = 20000;
   double failedReroutePenalty = 60.0;  // s: cost charged to a hypothesis whose reroute failed
+  RerouteSearch goalReroutes = RerouteSearch::Backward;
   bool operator==(const PlannerParams&) const = default;
 };
 
