@@ -198,7 +198,8 @@ TEST(TraceScene, IncrementalUpdatesEqualAFreshBuild) {
   auto source = std::make_shared<const SceneSource>(SceneSource::fromProblem(pl.problem).value());
   TraceSceneBuilder builder(source);
   const std::uint64_t n = pl.trace.size();
-  const std::uint64_t revision = replay.nextOfKind(0, EventKind::GraphRevised).value_or(n / 2);
+  // The last revision: by then the tree has many blocks, whichever way reroutes are searched.
+  const std::uint64_t revision = replay.previousOfKind(n, EventKind::GraphRevised).value_or(n / 2);
   std::vector<std::uint64_t> steps;
   for (std::uint64_t k = revision - 40; k < revision + 40 && k < n; ++k) steps.push_back(k);  // single steps
   for (std::uint64_t k : {n - 1, n / 3, n / 3 + 1, n / 3 - 1, 5ul, n / 2, n - 2, 0ul}) steps.push_back(k);
