@@ -260,8 +260,15 @@ Result<std::vector<Primitive>> basePrimitives(int base, const VehicleParams& veh
 }  // namespace
 
 double headingAngle(int heading) {
-  const auto v = kHeadingVectors[static_cast<std::size_t>(wrapHeading(heading))];
-  return std::atan2(static_cast<double>(v[1]), static_cast<double>(v[0]));
+  // The 16 angles, computed once: searches ask for them at every pose.
+  static const std::array<double, kNumHeadings> angles = [] {
+    std::array<double, kNumHeadings> a{};
+    for (std::size_t h = 0; h < a.size(); ++h) {
+      a[h] = std::atan2(static_cast<double>(kHeadingVectors[h][1]), static_cast<double>(kHeadingVectors[h][0]));
+    }
+    return a;
+  }();
+  return angles[static_cast<std::size_t>(wrapHeading(heading))];
 }
 
 int nearestHeading(double angle) {

@@ -2,6 +2,7 @@
 // The hot path (successors) reads precomputed offsets and allocates nothing beyond `out`.
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 #include "hyposcope/lattice/search_space.hpp"
@@ -51,7 +52,20 @@ EdgeKinematics kinematicsIn(const SearchSpaceState& m, const PrimitiveData& d, s
   if (!free.feasible || maxCost == 0) return free;
   const double cap = terrainSpeedCap(m.vehicle, maxCost);
   if (free.maxSpeed <= cap + kSpeedTolerance) return free;
-  return integrateEdge(d.profile, m.vehicle, m.lattice.speedLevels[v0], m.lattice.speedLevels[v1], cap);
+  // The profile under this cap, integrated once per (v0, v1, cost) and kept: in slow or unknown
+  // ground every edge needs it, and it was most of the search's time there.
+  const std::size_t levels = m.levels();
+  if (d.capped.empty()) d.capped.assign(levels * levels * kCappedCosts, std::numeric_limits<double>::quiet_NaN());
+  double& slot = d.capped[(v0 * levels + v1) * kCappedCosts + std::min<std::size_t>(maxCost, kCappedCosts - 1)];
+  if (std::isnan(slot)) {
+    const EdgeKinematics k =
+        integrateEdge(d.profile, m.vehicle, m.lattice.speedLevels[v0], m.lattice.speedLevels[v1], cap);
+    slot = k.feasible ? k.duration : kInfiniteCost;
+  }
+  EdgeKinematics k;
+  k.feasible = std::isfinite(slot);
+  k.duration = slot;
+  return k;
 }
 
 void fillEdge(const SearchSpaceState& m, const Primitive& p, const PrimitiveData& d, const SwathCheck& check,
@@ -142,6 +156,78 @@ void SearchSpace::predecessorsIn(const LatticeState& t, std::size_t h, std::vect
       if (!k.feasible) continue;
       from.speed = v0;
       out.push_back({from, t, id, k.duration});
+    }
+  }
+}
+
+std::uint8_t SearchSpace::swathMaxCost(const LatticeState& s, std::uint16_t primitive, std::size_t h) const {
+  const Impl& m = *impl_;
+  const PrimitiveData& d = m.primitives.at(primitive);
+  if (h >= m.effective.size() || !m.cellOf(s)) return 0;
+  const CellIndex c = m.latticeCell(s);
+  if (!m.boxInside(c, d.minDx, d.maxDx, d.minDy, d.maxDy)) return 0;
+  const std::uint8_t* layer = m.effective[h].data() + m.frame.index(c.x, c.y);
+  std::uint8_t worst = 0;
+  for (const std::int32_t off : d.cells) worst = std::max(worst, layer[off]);
+  return worst;
+}
+
+void SearchSpace::swathCellsAtLeast(const LatticeState& s, std::uint16_t primitive, std::size_t h,
+                                    std::uint8_t minCost, std::vector<std::size_t>& out) const {
+  const Impl& m = *impl_;
+  const PrimitiveData& d = m.primitives.at(primitive);
+  if (h >= m.effective.size() || !m.cellOf(s)) return;
+  const CellIndex c = m.latticeCell(s);
+  if (!m.boxInside(c, d.minDx, d.maxDx, d.minDy, d.maxDy)) return;
+  const std::size_t base = m.frame.index(c.x, c.y);
+  const std::uint8_t* layer = m.effective[h].data();
+  for (const std::int32_t off : d.cells) {
+    const auto i = static_cast<std::size_t>(static_cast<std::ptrdiff_t>(base) + off);
+    if (layer[i] >= minCost) out.push_back(i);
+  }
+}
+
+bool SearchSpace::swathTouchesMarked(const LatticeState& s, std::uint16_t primitive,
+                                     const std::vector<std::uint8_t>& marks) const {
+  const Impl& m = *impl_;
+  const PrimitiveData& d = m.primitives.at(primitive);
+  if (!m.cellOf(s) || marks.size() != m.frame.cellCount()) return false;
+  const CellIndex c = m.latticeCell(s);
+  if (!m.boxInside(c, d.minDx, d.maxDx, d.minDy, d.maxDy)) return false;
+  const std::uint8_t* mark = marks.data() + m.frame.index(c.x, c.y);
+  return std::any_of(d.cells.begin(), d.cells.end(), [&](std::int32_t off) { return mark[off] != 0; });
+}
+
+void SearchSpace::markComponent(std::size_t h, const std::vector<std::size_t>& seeds, std::uint8_t minCost,
+                                std::vector<std::uint8_t>& marks) const {
+  const Impl& m = *impl_;
+  if (h >= m.effective.size()) return;
+  marks.resize(m.frame.cellCount(), 0);
+  const std::uint8_t* layer = m.effective[h].data();
+  const int w = m.frame.width;
+  const int ht = m.frame.height;
+  std::vector<std::size_t> stack;
+  for (const std::size_t i : seeds) {
+    if (i < marks.size() && layer[i] >= minCost && marks[i] == 0) {
+      marks[i] = 1;
+      stack.push_back(i);
+    }
+  }
+  while (!stack.empty()) {
+    const std::size_t i = stack.back();
+    stack.pop_back();
+    const int cx = static_cast<int>(i % static_cast<std::size_t>(w));
+    const int cy = static_cast<int>(i / static_cast<std::size_t>(w));
+    for (int dy = -1; dy <= 1; ++dy) {
+      for (int dx = -1; dx <= 1; ++dx) {
+        const int nx = cx + dx;
+        const int ny = cy + dy;
+        if (nx < 0 || ny < 0 || nx >= w || ny >= ht) continue;
+        const std::size_t j = m.frame.index(nx, ny);
+        if (marks[j] != 0 || layer[j] < minCost) continue;
+        marks[j] = 1;
+        stack.push_back(j);
+      }
     }
   }
 }

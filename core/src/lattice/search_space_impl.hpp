@@ -24,7 +24,12 @@ struct PrimitiveData {
   // terrain cap leaves a feasible result unchanged when its maxSpeed is within the cap, and can
   // never make an infeasible one feasible.
   std::vector<EdgeKinematics> freeTerrain;
+  // Durations under a tighter terrain cap, by ((v0 * levels + v1) * kCappedCosts + maxCost):
+  // NaN until first needed, +infinity when infeasible. Filled lazily by const queries, so one
+  // search space must not be queried from two threads at once.
+  mutable std::vector<double> capped;
 };
+inline constexpr std::size_t kCappedCosts = 254;  // traversable costs 0..253
 
 // Swaths cached per (primitive, grid resolution): one grid per search space, so one table.
 struct SwathTable {

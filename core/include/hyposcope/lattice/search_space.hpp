@@ -101,6 +101,21 @@ class SearchSpace {
   // t's heading, from every start speed), each checked exactly as the forward edge from its start
   // is (same swath, same speed profile, so the same duration successors gives it in h).
   void predecessorsIn(const LatticeState& t, std::size_t h, std::vector<LatticeEdge>& out) const;
+  // What a hypothesis disputes (GEGRH's graph revision): planning-grid cells as linear indices
+  // (GridFrame::index order), `marks` one byte per cell, costs as the effective layer holds them
+  // (kBlockedCost = 254 for blocked).
+  // The highest cost in h under the edge's swath from s along `primitive` (0 outside the grid).
+  [[nodiscard]] std::uint8_t swathMaxCost(const LatticeState& s, std::uint16_t primitive, std::size_t h) const;
+  // The cells of that swath whose cost in h is at least minCost (appended).
+  void swathCellsAtLeast(const LatticeState& s, std::uint16_t primitive, std::size_t h, std::uint8_t minCost,
+                         std::vector<std::size_t>& out) const;
+  // Marks (sets to 1) every cell of cost >= minCost in h that is 8-connected to one of `seeds`
+  // through such cells: the obstacle (minCost 254), or the slow ground, the seeds belong to.
+  void markComponent(std::size_t h, const std::vector<std::size_t>& seeds, std::uint8_t minCost,
+                     std::vector<std::uint8_t>& marks) const;
+  // Whether a cell of the edge's swath is marked.
+  [[nodiscard]] bool swathTouchesMarked(const LatticeState& s, std::uint16_t primitive,
+                                        const std::vector<std::uint8_t>& marks) const;
   // Every lattice state inside the goal region, at every speed (the sources of a backward search).
   [[nodiscard]] std::vector<LatticeState> goalStates() const;
   // The single edge from s along primitive id to end speed index (used by reroutes and revision).
