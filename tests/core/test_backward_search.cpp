@@ -100,7 +100,7 @@ TEST(BackwardSearch, SameRerouteCostsAsTheForwardSubSearchAtEpsilonOneOver200Pro
     ++problems;
     for (std::size_t h = 0; h < hyps; ++h) {
       space.prepareHeuristicFor(h);
-      BackwardSearch backward(space, h);
+      BackwardSearch backward(space, h, space.startState());
       std::vector<LatticeState> asked;
       // The planner asks from a divergence point, the end of a prefix valid in h, so from a
       // state whose footprint is free in h.
@@ -150,7 +150,7 @@ TEST(BackwardSearch, ARerouteAskedAgainCostsNoExpansions) {
   ASSERT_TRUE(hasSolution(sh.status));
   ASSERT_GT(sh.path.size(), 4u);
   for (std::size_t h = 0; h < 2; ++h) {
-    BackwardSearch backward(space, h);
+    BackwardSearch backward(space, h, space.startState());
     const LatticeState s = sh.path[1];
     const auto first = backward.costToGo(s, 1.0, {});
     ASSERT_EQ(first.outcome, BackwardSearch::Outcome::Reached);
@@ -175,10 +175,10 @@ TEST(BackwardSearch, BudgetSpentKeepsTheWorkForTheNextAsk) {
   SearchSpace space = SearchSpace::build(p).value();
   space.prepareHeuristicFor(0);
   const LatticeState s = space.startState();
-  BackwardSearch whole(space, 0);
+  BackwardSearch whole(space, 0, space.startState());
   const auto once = whole.costToGo(s, 1.0, {});
   ASSERT_EQ(once.outcome, BackwardSearch::Outcome::Reached);
-  BackwardSearch pieces(space, 0);
+  BackwardSearch pieces(space, 0, space.startState());
   BackwardSearch::Budget small;
   small.maxExpansions = 16;
   ASSERT_GT(once.expansions, 4 * small.maxExpansions);

@@ -5,8 +5,12 @@
 
 namespace hyposcope::search {
 
-BackwardSearch::BackwardSearch(const SearchSpace& space, std::size_t hypothesis)
-    : space_(space), h_(hypothesis), maxSpeed_(space.vehicle().maxSpeed) {
+BackwardSearch::BackwardSearch(const SearchSpace& space, std::size_t hypothesis, const LatticeState& anchor)
+    : space_(space),
+      h_(hypothesis),
+      secondsPerCell_(space.lattice().spacing / space.vehicle().maxSpeed),
+      anchorX_(anchor.x),
+      anchorY_(anchor.y) {
   // Every goal state whose footprint is free in this hypothesis is a source, at time 0 (edges
   // into the others all collide, their swaths holding the end footprint).
   for (const LatticeState& s : space_.goalStates()) {
@@ -24,17 +28,18 @@ NodeId BackwardSearch::nodeFor(const LatticeState& s) {
   return it->second;
 }
 
-// Straight-line time from the target to s: a lower bound on any trajectory between them (an
-// edge never takes less than its length over the top speed), and consistent (a metric).
-double BackwardSearch::toTarget(const LatticeState& s) const {
-  if (!haveTarget_) return 0.0;
-  const Pose2 p = space_.pose(s);
-  return std::hypot(p.x - target_.x, p.y - target_.y) / maxSpeed_;
+// Straight-line time from the anchor to s: a lower bound on any trajectory between them (an
+// edge never takes less than its length over the top speed), and consistent (a metric). Lattice
+// positions are integers, so this is a square root of an integer.
+double BackwardSearch::toAnchor(const LatticeState& s) const {
+  const double dx = static_cast<double>(s.x - anchorX_);
+  const double dy = static_cast<double>(s.y - anchorY_);
+  return secondsPerCell_ * std::sqrt(dx * dx + dy * dy);
 }
 
 OpenKey BackwardSearch::keyOf(const Node& n) const {
-  const double h = toTarget(n.state);
-  return {n.g + epsilon_ * (h + km_), h};
+  const double h = toAnchor(n.state);
+  return {n.g + epsilon_ * h, h};
 }
 
 // ARA*'s step between iterations: states improved after their expansion (INCONS) join OPEN,
@@ -48,21 +53,7 @@ void BackwardSearch::setEpsilon(double epsilon) {
   for (NodeId n : all) nodes_[n].incons = false;
   open_.forEach([&](NodeId n, const OpenKey&) { all.push_back(n); });
   open_.clear();
-  km_ = 0.0;  // every key is computed afresh for the current target
   for (NodeId n : all) open_.push(n, keyOf(nodes_[n]));
-}
-
-// D* Lite's moving start: keys already on OPEN were computed for the old target and stay lower
-// bounds of the keys for the new one once km grows by the distance the target moved; a node whose
-// stored key is below its current key is re-keyed when it reaches the top.
-void BackwardSearch::retarget(const LatticeState& s) {
-  const Pose2 p = space_.pose(s);
-  if (haveTarget_) {
-    if (p.x == target_.x && p.y == target_.y) return;
-    km_ += std::hypot(p.x - target_.x, p.y - target_.y) / maxSpeed_;
-  }
-  target_ = p;
-  haveTarget_ = true;
 }
 
 bool BackwardSearch::spent(const Budget& budget, std::uint64_t done) const {
@@ -109,42 +100,28 @@ BackwardSearch::Answer BackwardSearch::reached(NodeId n, Answer a) {
   return a;
 }
 
-bool BackwardSearch::backwardAnswers(NodeId target) const {
-  // s's key is g(s) + epsilon km; when no key on OPEN is lower, g(s) is within the bound. With
-  // OPEN empty nothing is left to expand in this round: every reachable state is settled.
-  if (open_.empty()) return std::isfinite(nodes_[target].g);
-  return nodes_[target].g + epsilon_ * km_ <= open_.topKey().f;
-}
-
 void BackwardSearch::backwardStep() {
-  while (!open_.empty()) {
-    const NodeId n = open_.top();
-    const OpenKey current = keyOf(nodes_[n]);
-    if (open_.topKey().f < current.f) {  // stored for an earlier target: re-key, look again
-      open_.update(n, current);
-      continue;
-    }
-    open_.pop();
-    expand(n);
-    return;
-  }
+  const NodeId n = open_.pop();
+  expand(n);
 }
 
 BackwardSearch::Answer BackwardSearch::costToGo(const LatticeState& s, double epsilon, const Budget& budget) {
   setEpsilon(std::max(1.0, epsilon));
   Answer a;
   if (const auto it = index_.find(s); it != index_.end() && settled(nodes_[it->second])) return reached(it->second, a);
-  retarget(s);
   const NodeId target = nodeFor(s);
   startForward(s);
   for (;;) {
-    if (backwardAnswers(target)) return reached(target, a);
+    if (settled(nodes_[target])) return reached(target, a);  // the backward side expanded it
+    // Nothing left to expand backwards in this round: every state that reaches the goal region
+    // has its time within the bound.
+    if (open_.empty() && std::isfinite(nodes_[target].g)) return reached(target, a);
     if (spent(budget, a.expansions)) {
       a.outcome = Outcome::BudgetSpent;
       return a;
     }
     switch (forwardStep()) {
-      case Step::Answered: return reached(index_.at(s), a);
+      case Step::Answered: return reached(target, a);
       case Step::DeadEnd: a.outcome = Outcome::NoPath; return a;
       case Step::Expanded: ++a.expansions; break;
     }
@@ -210,7 +187,12 @@ double BackwardSearch::forwardRest(const LatticeState& x, bool& settledThere) co
 void BackwardSearch::startForward(const LatticeState& s) {
   fwd_.clear();
   fwdTerminal_.clear();
-  fwdIndex_.clear();
+  // clear() visits every bucket: after one large call, the small ones after it would pay for it.
+  if (fwdIndex_.bucket_count() > 1024) {
+    std::unordered_map<LatticeState, NodeId, LatticeStateHash>().swap(fwdIndex_);
+  } else {
+    fwdIndex_.clear();
+  }
   fwdOpen_.clear();
   bool settledThere = false;
   const double r = forwardRest(s, settledThere);

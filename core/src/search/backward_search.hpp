@@ -1,12 +1,11 @@
 // Reroutes to the goal region inside one hypothesis, answered with the help of one search that
-// runs backwards from the goal region and is kept for the whole planning call: Reverse Resumable
-// A* (Silver 2005) with the moving target of D* Lite (Koenig and Likhachev 2002), since every
-// reroute asks for another state, and the inflation of ARA*, as Anytime D* combines them
-// (Likhachev et al. 2005), since a reroute is as greedy as the main search around it.
+// runs backwards from the goal region towards the start and is kept for the whole planning call:
+// Reverse Resumable A* (Silver 2005), with ARA*'s inflation and its INCONS step when epsilon
+// falls, since a reroute is as greedy as the main search around it.
 //
 // costToGo(s, epsilon) runs two searches in turn, one expansion each: a forward search from s
-// that stops at the first state whose time to the goal is settled, and the backward search
-// grown towards s, until either answers. The backward work stays, so a later reroute from a
+// that stops at the first state whose time to the goal is settled, and the backward search, until
+// the forward side meets it (or it reaches s). The backward work stays, so a later reroute from a
 // settled state costs no expansion and one from nearby only the expansions not done yet; the
 // forward side is what proves a dead end (a fast vehicle just before an obstacle often cannot get
 // round it, which backwards could only be proved by exhausting the whole reachable lattice).
@@ -28,7 +27,11 @@ namespace hyposcope::search {
 
 class BackwardSearch {
  public:
-  BackwardSearch(const SearchSpace& space, std::size_t hypothesis);
+  // `anchor` is where the reroutes come from: the main search's start. The backward search is
+  // drawn towards it (Silver's RRA* grows towards the agent), so it covers the ground between the
+  // goal and the start, where every divergence point lies, and its keys never change with the
+  // state asked.
+  BackwardSearch(const SearchSpace& space, std::size_t hypothesis, const LatticeState& anchor);
 
   struct Budget {
     std::uint64_t maxExpansions = 0;  // per call; 0 = none
@@ -78,13 +81,11 @@ class BackwardSearch {
     return n.exact || n.closedIn == round_ || n.answeredIn == round_;
   }
   Answer reached(NodeId n, Answer a);
-  [[nodiscard]] double toTarget(const LatticeState& s) const;
+  [[nodiscard]] double toAnchor(const LatticeState& s) const;
   [[nodiscard]] OpenKey keyOf(const Node& n) const;
   void setEpsilon(double epsilon);
-  void retarget(const LatticeState& s);
   bool spent(const Budget& budget, std::uint64_t done) const;
   void expand(NodeId n);
-  [[nodiscard]] bool backwardAnswers(NodeId target) const;
   void backwardStep();
   void startForward(const LatticeState& s);
   Step forwardStep();
@@ -95,16 +96,15 @@ class BackwardSearch {
 
   const SearchSpace& space_;
   std::size_t h_;
-  double maxSpeed_;
+  double secondsPerCell_;  // lattice spacing over the top speed
   std::vector<Node> nodes_;
   std::unordered_map<LatticeState, NodeId, LatticeStateHash> index_;
   OpenList open_;
   std::vector<NodeId> incons_;
   double epsilon_ = 1.0;
   std::uint32_t round_ = 1;  // one round per epsilon, as ARA*'s iterations
-  Pose2 target_{};
-  bool haveTarget_ = false;
-  double km_ = 0.0;  // D* Lite's key modifier: how far the target has moved, in seconds
+  std::int32_t anchorX_;  // the anchor's lattice position
+  std::int32_t anchorY_;
   std::uint64_t expansions_ = 0;
   std::vector<LatticeEdge> edges_;
   std::vector<ForwardNode> fwd_;

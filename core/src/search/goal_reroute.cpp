@@ -82,7 +82,7 @@ RerouteResult Engine::backwardReroute(std::size_t h, NodeId fromNode) {
   if (backward_.size() < hyps_) backward_.resize(hyps_);
   if (!backward_[h]) {
     space_.prepareHeuristicFor(h);  // the forward probe's heuristic, as for a forward reroute
-    backward_[h] = std::make_unique<BackwardSearch>(space_, h);
+    backward_[h] = std::make_unique<BackwardSearch>(space_, h, space_.startState());
   }
   BackwardSearch& search = *backward_[h];
   BackwardSearch::Budget budget;
@@ -106,8 +106,12 @@ RerouteResult Engine::backwardReroute(std::size_t h, NodeId fromNode) {
     r.success = true;
     r.cost = a.cost;
     search.pathFrom(from, r.states, r.primitives);
-    for (std::size_t i = 1; i < r.states.size(); ++i) {
-      appendEdgeTrajectory(space_, r.states[i - 1], r.primitives[i], r.states[i].speed, h, r.trajectory);
+    // Dense poses only where they are used: the primary's trajectory is the one the robot drives,
+    // and the trace shows every reroute's. Other hypotheses' reroutes are costs only.
+    if (h == 0 || emitter_.on()) {
+      for (std::size_t i = 1; i < r.states.size(); ++i) {
+        appendEdgeTrajectory(space_, r.states[i - 1], r.primitives[i], r.states[i].speed, h, r.trajectory);
+      }
     }
   }
   ++stats_.reroutes;
