@@ -269,6 +269,42 @@ TEST_F(ProblemIo, OutOfRangeAndMistypedParameters) {
   expectError(j, ErrorKind::Invalid, "goal");
 }
 
+// GEGRH's options: read by name, written back when they differ from the default (and only then,
+// so that files written before they existed are written again byte for byte), bad values named.
+TEST_F(ProblemIo, GegrhOptionsAreReadWrittenWhenNotDefaultAndChecked) {
+  json j = minimal();
+  j["planner"] = {{"goal_reroutes", "forward"}, {"revision_scope", "state"}, {"hypothesis_heuristic", "union"}};
+  auto p = parse(j);
+  ASSERT_TRUE(p.ok()) << p.error().describe();
+  EXPECT_EQ(p->planner.goalReroutes, RerouteSearch::Forward);
+  EXPECT_EQ(p->planner.revisionScope, RevisionScope::State);
+  EXPECT_EQ(p->planner.hypothesisHeuristic, HypothesisHeuristic::Union);
+  ASSERT_TRUE(writeProblem(*p, dir_ / "o.json").ok());
+  auto back = readProblem(dir_ / "o.json");
+  ASSERT_TRUE(back.ok()) << back.error().describe();
+  EXPECT_EQ(back->planner, p->planner);
+
+  auto d = parse(minimal());
+  ASSERT_TRUE(d.ok());
+  EXPECT_EQ(d->planner.goalReroutes, RerouteSearch::Backward);
+  EXPECT_EQ(d->planner.revisionScope, RevisionScope::Avoid);
+  EXPECT_EQ(d->planner.hypothesisHeuristic, HypothesisHeuristic::Mean);
+  ASSERT_TRUE(writeProblem(*d, dir_ / "d.json").ok());
+  std::ifstream is(dir_ / "d.json");
+  const json w = json::parse(is);
+  for (const char* k : {"goal_reroutes", "revision_scope", "hypothesis_heuristic"}) {
+    EXPECT_FALSE(w["planner"].contains(k)) << k;
+  }
+
+  for (const char* k : {"goal_reroutes", "revision_scope", "hypothesis_heuristic"}) {
+    j = minimal();
+    j["planner"] = {{k, "sideways"}};
+    expectError(j, ErrorKind::Invalid, std::string("planner.") + k);
+    j["planner"] = {{k, 1}};
+    expectError(j, ErrorKind::Invalid, std::string("planner.") + k);
+  }
+}
+
 TEST_F(ProblemIo, DatasetIndexRoundTrip) {
   DatasetIndex index;
   index.name = "tiny";

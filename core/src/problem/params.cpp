@@ -36,6 +36,36 @@ Result<RerouteSearch> parseRerouteSearch(std::string_view name) {
   return makeError(ErrorKind::Invalid, "reroute search '" + std::string(name) + "': expected backward or forward");
 }
 
+std::string_view revisionScopeName(RevisionScope r) {
+  switch (r) {
+    case RevisionScope::State: return "state";
+    case RevisionScope::Avoid: return "avoid";
+  }
+  return "?";
+}
+
+Result<RevisionScope> parseRevisionScope(std::string_view name) {
+  for (RevisionScope r : {RevisionScope::State, RevisionScope::Avoid}) {
+    if (revisionScopeName(r) == name) return r;
+  }
+  return makeError(ErrorKind::Invalid, "revision scope '" + std::string(name) + "': expected state or avoid");
+}
+
+std::string_view hypothesisHeuristicName(HypothesisHeuristic h) {
+  switch (h) {
+    case HypothesisHeuristic::Union: return "union";
+    case HypothesisHeuristic::Mean: return "mean";
+  }
+  return "?";
+}
+
+Result<HypothesisHeuristic> parseHypothesisHeuristic(std::string_view name) {
+  for (HypothesisHeuristic h : {HypothesisHeuristic::Union, HypothesisHeuristic::Mean}) {
+    if (hypothesisHeuristicName(h) == name) return h;
+  }
+  return makeError(ErrorKind::Invalid, "hypothesis heuristic '" + std::string(name) + "': expected union or mean");
+}
+
 std::string_view modeName(Mode m) {
   switch (m) {
     case Mode::SH: return "sh";

@@ -176,6 +176,19 @@ Result<void> readStartGoal(const json& j, const std::string& source, Problem& p)
   return {};
 }
 
+// An option named by a string (planner.goal_reroutes, ...); absent keeps `out`.
+template <typename T, typename Parse>
+Result<void> readNamedOption(const json& planner, const char* key, Parse parse, const std::string& source, T& out) {
+  const auto it = planner.find(key);
+  if (it == planner.end()) return {};
+  const std::string field = std::string("planner.") + key;
+  if (!it->is_string()) return fieldError(ErrorKind::Invalid, source, field, "expected a string");
+  auto value = parse(it->get<std::string>());
+  if (!value.ok()) return fieldError(ErrorKind::Invalid, source, field, value.error().message);
+  out = *value;
+  return {};
+}
+
 Result<void> readLatticeAndPlanner(const json& j, const std::string& source, Problem& p) {
   if (auto r = readGroup(j, "vehicle", vehicleSetters(), {}, source, p); !r.ok()) return r;
   if (auto r = readGroup(j, "lattice",
@@ -196,7 +209,8 @@ Result<void> readLatticeAndPlanner(const json& j, const std::string& source, Pro
       }
     }
   }
-  if (auto r = readGroup(j, "planner", plannerSetters(), {"mode", "unknown_policy"}, source, p);
+  if (auto r = readGroup(j, "planner", plannerSetters(),
+                         {"mode", "unknown_policy", "goal_reroutes", "revision_scope", "hypothesis_heuristic"}, source, p);
       !r.ok())
     return r;
   if (const auto pl = j.find("planner"); pl != j.end()) {
@@ -218,6 +232,14 @@ Result<void> readLatticeAndPlanner(const json& j, const std::string& source, Pro
                           policy.error().message);
       p.planner.unknownPolicy = *policy;
     }
+    if (auto r = readNamedOption(*pl, "goal_reroutes", parseRerouteSearch, source, p.planner.goalReroutes); !r.ok())
+      return r;
+    if (auto r = readNamedOption(*pl, "revision_scope", parseRevisionScope, source, p.planner.revisionScope); !r.ok())
+      return r;
+    if (auto r = readNamedOption(*pl, "hypothesis_heuristic", parseHypothesisHeuristic, source,
+                                 p.planner.hypothesisHeuristic);
+        !r.ok())
+      return r;
   }
   for (const auto& r : {validate(p.vehicle), validate(p.lattice), validate(p.planner)}) {
     if (!r.ok()) return makeError(r.error().kind, source + ": " + r.error().message);
@@ -406,6 +428,14 @@ json problemToJson(const Problem& p, bool absoluteMaps) {
                   {"reroute_time_share", pl.rerouteTimeShare},
                   {"reroute_max_expansions", pl.rerouteMaxExpansions},
                   {"failed_reroute_penalty", pl.failedReroutePenalty}};
+  // GEGRH's options are written only when they differ from the defaults, so that problem files
+  // written before they existed (the shipped datasets) are written again byte for byte.
+  const PlannerParams defaults;
+  if (pl.goalReroutes != defaults.goalReroutes) j["planner"]["goal_reroutes"] = std::string(rerouteSearchName(pl.goalReroutes));
+  if (pl.revisionScope != defaults.revisionScope) j["planner"]["revision_scope"] = std::string(revisionScopeName(pl.revisionScope));
+  if (pl.hypothesisHeuristic != defaults.hypothesisHeuristic) {
+    j["planner"]["hypothesis_heuristic"] = std::string(hypothesisHeuristicName(pl.hypothesisHeuristic));
+  }
   return j;
 }
 

@@ -109,14 +109,16 @@ void Engine::insertOpen(NodeId n) {
 }
 
 void Engine::updateCost(NodeId from, const EdgeEval& e, NodeId to, const std::array<double, kMaxHypotheses>& gh,
-                        double g) {
+                        double g, double h) {
   Node& m = nodes_[to];
   m.g = g;
+  m.h = h;
   m.gh = gh;
   m.parent = from;
   m.primitive = e.primitive;
   m.edgeMask = usableMask(e, hyps_);
   m.evaluated = false;  // a new path into a goal node must be evaluated afresh
+  m.dropped = false;
   m.goalRecord = -1;
   children_[from].push_back(to);
   if (m.status == NodeStatus::Closed && !m.isGoal) {
@@ -146,6 +148,7 @@ void Engine::updateCost(NodeId from, const EdgeEval& e, NodeId to, const std::ar
 
 void Engine::expand(NodeId n) {
   ++stats_.expansions;
+  disputeCacheNode_ = kNoNode;  // disputesMet's answers hold for one expanded node
   if (emitter_.on()) emitter_.emit(0, NodeExpanded{n, nodes_[n].g, nodes_[n].h});
   space_.successors(nodes_[n].state, successors_);
   // for all n' in Expand(n):
@@ -162,6 +165,11 @@ void Engine::expand(NodeId n) {
     }
     // if n' is valid in the primary (SH) / every (VEH) / any (PEH, GEH, GEGRH) hypothesis:
     if (!edgeAllowed(e)) {
+      drop(EdgeVerdict::InvalidInMode, kNoNode);
+      continue;
+    }
+    // GEGRH: a path still valid in a hypothesis does not break it again where it was disputed.
+    if (avoidsDisputes() && disputesMet(n, e) != 0) {
       drop(EdgeVerdict::InvalidInMode, kNoNode);
       continue;
     }
@@ -186,7 +194,7 @@ void Engine::expand(NodeId n) {
       gh[0] = nodes_[n].g + e.duration[0];
     }
     const double g = multiHypothesis() ? meanCost(gh) : gh[0];
-    const bool improves = g < nodes_[m].g;
+    const bool improves = g < nodes_[m].g || (nodes_[m].dropped && nodes_[m].parent != n);
     if (emitter_.on()) {
       emitter_.emit(0, EdgeGenerated{n, m, e.to, e.primitive, e.validityMask,
                                      improves ? EdgeVerdict::Kept : EdgeVerdict::NotImproving, g - nodes_[n].g});
@@ -202,7 +210,8 @@ void Engine::expand(NodeId n) {
       nodes_[m].consistentMask = nodes_[n].consistentMask & usableMask(e, hyps_);
     }
     // OPEN.insert(n')
-    updateCost(n, e, m, gh, g);
+    const double h = multiHypothesis() && mode_ != Mode::PEH ? heuristicOf(nodes_[m]) : nodes_[m].h;
+    updateCost(n, e, m, gh, g, h);
   }
 }
 
@@ -230,6 +239,9 @@ bool Engine::improvePath() {
 SolveResult Engine::run() {
   SolveResult result;
   space_.prepareHeuristic(freeSpace_);
+  if (mode_ == Mode::GEGRH && params_.hypothesisHeuristic == HypothesisHeuristic::Mean) {
+    for (std::size_t h = 0; h < hyps_; ++h) space_.prepareHeuristicFor(h);  // heuristicOf's per-hypothesis bounds
+  }
   // The per-hypothesis heuristics that goal reroutes use are prepared by the first goal reroute
   // in each hypothesis (Engine::reroute): a 2D search over the map each (about 2 ms on the demo
   // maps), paid only by runs that reroute in that hypothesis.
@@ -239,6 +251,22 @@ SolveResult Engine::run() {
   s.g = 0.0;
   s.gh.fill(0.0);
   s.consistentMask = (1u << hyps_) - 1;
+  if (mode_ == Mode::GEGRH) {
+    // A secondary hypothesis in which the start cannot move, or the goal is walled off, fails every reroute
+    // (its cost is the path's own plus the penalty): charge the penalty once, here, instead of
+    // finding it out at every goal (which is all GEGRH did on such problems until the deadline).
+    std::vector<LatticeEdge> out;
+    for (std::size_t h = 1; h < hyps_; ++h) {
+      space_.prepareHeuristicFor(h);
+      space_.successorsIn(startState, h, out);  // none: boxed in there (an obstacle within stopping distance)
+      if (!out.empty() && std::isfinite(space_.heuristicIn(startState, h))) continue;
+      lostAtStart_ |= 1u << h;
+      s.consistentMask &= ~(1u << h);
+      s.gh[h] = params_.failedReroutePenalty;
+    }
+    s.g = meanCost(s.gh);
+  }
+  if (multiHypothesis() && mode_ != Mode::PEH) s.h = heuristicOf(s);
   s.hParent.fill(kNoNode);
   s.hSegment.fill(-1);
   s.hDivergence.fill(start);

@@ -40,7 +40,7 @@ class Engine {
   bool improvePath();  // false when stopped by the deadline/budget/cancel
   void expand(NodeId n);
   void updateCost(NodeId from, const EdgeEval& e, NodeId to, const std::array<double, kMaxHypotheses>& gh,
-                  double g);
+                  double g, double h);
   void insertOpen(NodeId n);
   [[nodiscard]] OpenKey key(const Node& n) const { return {n.g + epsilon_ * n.h, n.h}; }
   NodeId nodeFor(const LatticeState& s);
@@ -76,6 +76,22 @@ class Engine {
   RerouteResult rerouteWithBackoff(std::size_t h, const std::vector<NodeId>& chain, std::optional<LatticeState> target,
                                    NodeId targetNode, NodeId& usedFrom);
 
+  // GEGRH's disputed ground (disputes.cpp). A goal evaluation marks, per hypothesis in which the
+  // path is invalid, what its divergence edge meets there (the obstacle, or the slow ground). An
+  // edge generated later from a node still valid in h that breaks h on marked ground is dropped,
+  // and a revision removes the paths that did so before the mark: candidates through the same
+  // inconsistency are no longer evaluated, revised and found dear one after the other.
+  [[nodiscard]] bool avoidsDisputes() const { return mode_ == Mode::GEGRH && params_.revisionScope == RevisionScope::Avoid; }
+  // Marks what the edge into `to` meets in h; true when a cell was not marked before.
+  bool markDisputed(std::size_t h, NodeId from, NodeId to);
+  // The hypotheses (bits) in which n is valid and e, out of n, is not, over ground h has marked.
+  std::uint32_t disputesMet(NodeId n, const EdgeEval& e);
+  // The nodes whose edge from their parent, a node still valid in some h, breaks h on ground
+  // marked in h: generated before the mark.
+  [[nodiscard]] std::vector<NodeId> staleDivergences() const;
+  // The key's heuristic of a GEH/GEGRH node: the mean over hypotheses of what remains in each.
+  [[nodiscard]] double heuristicOf(const Node& n) const;
+
   // PEH (peh.cpp): per-hypothesis costs of `to` along e with reroutes where e is invalid.
   std::array<double, kMaxHypotheses> perEdgeCosts(NodeId from, const EdgeEval& e, NodeId to,
                                                   Node& scratch);
@@ -100,6 +116,13 @@ class Engine {
   std::unordered_map<std::uint64_t, std::int32_t> segmentCache_;  // (h, from, target) -> segment
   std::unordered_map<std::uint64_t, RerouteResult> goalRerouteCache_;  // (h, from) -> reroute to the goal
   std::vector<std::unique_ptr<BackwardSearch>> backward_;  // per hypothesis, made at its first goal reroute
+  std::uint32_t lostAtStart_ = 0;  // GEGRH: hypotheses the start cannot reach the goal in (run())
+  std::vector<std::vector<std::uint8_t>> disputed_;  // per hypothesis: marked grid cells (empty: none)
+  // disputesMet's per-expansion memo: for node disputeCacheNode_, per hypothesis, the last
+  // primitive looked at and whether its swath meets marked ground.
+  NodeId disputeCacheNode_ = kNoNode;
+  std::array<std::int32_t, kMaxHypotheses> disputePrimitive_{};
+  std::array<bool, kMaxHypotheses> disputeTouches_{};
   std::vector<EdgeEval> successors_;
   Node pehScratch_;
 

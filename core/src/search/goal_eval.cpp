@@ -76,6 +76,11 @@ void Engine::evaluateGoal(NodeId n) {
   GoalRecord rec;
   std::size_t firstDivergence = path.size();  // index along path of the earliest divergence
   for (std::size_t h = 0; h < hyps_; ++h) {
+    if ((lostAtStart_ >> h) & 1u) {  // failed from the start: the penalty is already in gh[h]
+      rec.cost[h] = nodes_[n].gh[h];
+      rec.failed[h] = true;
+      continue;
+    }
     // The divergence point: the last node up to which the path is valid in h.
     std::size_t i = 1;
     if (mode_ == Mode::PEH) {
@@ -98,6 +103,7 @@ void Engine::evaluateGoal(NodeId n) {
     }
     const NodeId d = mode_ == Mode::PEH ? nodes_[n].hDivergence[h] : path[i - 1];
     if (mode_ != Mode::PEH) firstDivergence = std::min(firstDivergence, i - 1);
+    if (avoidsDisputes()) markDisputed(h, path[i - 1], path[i]);  // GEGRH: what h disputes
     if (emitter_.on()) emitter_.emit(0, DivergenceFound{n, static_cast<std::uint32_t>(h), d});
     // Reroute from divergence point to goal (backing off along the history if it cannot).
     std::vector<NodeId> chain;
@@ -155,7 +161,9 @@ void Engine::evaluateGoal(NodeId n) {
   // lower (without this, only paths nominally cheaper than the first one could ever reach this
   // goal state again, and GEH kept SH's path: docs/algorithms.md, "The goal node's cost").
   if (primaryValid) nodes_[n].g = cost;
-  // Otherwise no trajectory valid in the primary hypothesis ends here and the candidate is dropped.
+  // Otherwise no trajectory valid in the primary hypothesis ends here along this path and the
+  // candidate is dropped; the goal state stays open to other paths (Node::dropped).
+  nodes_[n].dropped = !primaryValid;
   if (emitter_.on()) emitter_.emit(0, GoalEdgeCostUpdated{n, std::move(costs), cost, candidate});
   if (!primaryValid) return;
   // GEGRH: perform the graph revision step from the first divergence point of all hypotheses.
@@ -176,22 +184,37 @@ void Engine::reviseGraph(NodeId goal, NodeId divergence) {
   children_[newParent].push_back(goal);
   // 4: n_d.RemoveNodeDescendents(OPEN, CLOSED)
   std::vector<NodeId> removed;
+  auto remove = [&](NodeId c) {
+    Node& child = nodes_[c];
+    open_.remove(c);
+    child.status = NodeStatus::Removed;
+    child.g = kInf;
+    child.gh.fill(kInf);  // the parent pointer is kept: earlier candidates' paths run through it
+    child.evaluated = false;
+    child.goalRecord = -1;
+    removed.push_back(c);
+  };
+  auto removable = [&](NodeId c) {
+    const Node& child = nodes_[c];
+    // Marked invalid by an earlier revision: stays so. An earlier candidate keeps its own
+    // composite edge.
+    return c != goal && child.status != NodeStatus::Removed && child.status != NodeStatus::Invalid && !child.evaluated;
+  };
   std::vector<NodeId> stack{divergence};
+  // GEGRH with disputed ground: every other path that breaks a hypothesis on marked ground from a
+  // node still valid there was generated before the mark; it leaves the graph too (disputes.cpp).
+  const std::vector<NodeId> stale = avoidsDisputes() ? staleDivergences() : std::vector<NodeId>{};
+  for (NodeId c : stale) {
+    if (!removable(c)) continue;
+    remove(c);
+    stack.push_back(c);
+  }
   while (!stack.empty()) {
     const NodeId p = stack.back();
     stack.pop_back();
     for (NodeId c : children_[p]) {
-      Node& child = nodes_[c];
-      if (child.parent != p || c == goal || child.status == NodeStatus::Removed) continue;
-      if (child.status == NodeStatus::Invalid) continue;  // marked invalid by an earlier revision: stays so
-      if (child.evaluated) continue;  // an earlier candidate keeps its own composite edge
-      open_.remove(c);
-      child.status = NodeStatus::Removed;
-      child.g = kInf;
-      child.gh.fill(kInf);  // the parent pointer is kept: earlier candidates' paths run through it
-      child.evaluated = false;
-      child.goalRecord = -1;
-      removed.push_back(c);
+      if (nodes_[c].parent != p || !removable(c)) continue;
+      remove(c);
       stack.push_back(c);
     }
     children_[p].clear();

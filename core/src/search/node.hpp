@@ -27,6 +27,9 @@ struct Node {
   NodeStatus status = NodeStatus::New;
   bool isGoal = false;
   bool evaluated = false;           // goal node whose goal-edge cost has been updated
+  // A goal node whose last evaluated path left no trajectory valid in the primary: the next path
+  // that reaches it is taken whatever its cost (it is another way into the same goal state).
+  bool dropped = false;
   std::int32_t goalRecord = -1;     // index of its evaluation (SearchGraph::goalRecords)
   std::array<double, kMaxHypotheses> gh{};  // g in each hypothesis
   // PEH: the node's history in hypothesis h attaches to hParent[h], through the plain edge from

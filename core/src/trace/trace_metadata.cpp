@@ -81,7 +81,9 @@ nlohmann::json traceMetadata(const Problem& problem) {
             {"epsilonStep", p.epsilonStep}, {"clockCheckInterval", p.clockCheckInterval},
             {"unknownPolicy", unknownPolicyName(p.unknownPolicy)}, {"unknownCost", p.unknownCost},
             {"rerouteTimeShare", p.rerouteTimeShare}, {"rerouteMaxExpansions", p.rerouteMaxExpansions},
-            {"failedReroutePenalty", p.failedReroutePenalty}}},
+            {"failedReroutePenalty", p.failedReroutePenalty},
+            {"goalReroutes", rerouteSearchName(p.goalReroutes)}, {"revisionScope", revisionScopeName(p.revisionScope)},
+            {"hypothesisHeuristic", hypothesisHeuristicName(p.hypothesisHeuristic)}}},
           {"mode", modeName(p.mode)}};
   // Where the problem can be found again (DebugSession, `hyposcope render`): its file, and the
   // whole document with absolute map paths for when the file has moved.

@@ -50,6 +50,21 @@ enum class RerouteSearch { Backward, Forward };
 std::string_view rerouteSearchName(RerouteSearch r);
 [[nodiscard]] Result<RerouteSearch> parseRerouteSearch(std::string_view name);
 
+// What GEGRH's graph revision marks (docs/algorithms.md, "GEGRH"): the divergence state only (the
+// paper's Algorithm Graph Revision, `state`), or also what the hypothesis disputes there (the
+// obstacle, or the slow ground, its map draws under the divergence edge), after which a path still
+// valid in that hypothesis does not break it again on marked ground (`avoid`).
+enum class RevisionScope { State, Avoid };
+std::string_view revisionScopeName(RevisionScope r);
+[[nodiscard]] Result<RevisionScope> parseRevisionScope(std::string_view name);
+
+// GEGRH's heuristic (docs/algorithms.md, "Heuristic and why it is admissible"): the paper's one
+// bound over the union of the maps' free space, or the mean over hypotheses of each one's own
+// bound for the hypotheses in which the path is still valid (the union's elsewhere).
+enum class HypothesisHeuristic { Union, Mean };
+std::string_view hypothesisHeuristicName(HypothesisHeuristic h);
+[[nodiscard]] Result<HypothesisHeuristic> parseHypothesisHeuristic(std::string_view name);
+
 struct PlannerParams {
   Mode mode = Mode::SH;
   double timeLimit = 1.0;         // s of wall-clock (steady clock)
@@ -62,6 +77,8 @@ struct PlannerParams {
   std::int64_t rerouteMaxExpansions = 20000;
   double failedReroutePenalty = 60.0;  // s: cost charged to a hypothesis whose reroute failed
   RerouteSearch goalReroutes = RerouteSearch::Backward;
+  RevisionScope revisionScope = RevisionScope::Avoid;
+  HypothesisHeuristic hypothesisHeuristic = HypothesisHeuristic::Mean;
   bool operator==(const PlannerParams&) const = default;
 };
 
