@@ -7,7 +7,8 @@
 //
 // Usage: bench_reroute [DATASET] [--hyps 2,3] [--time-limit S] [--every N] [--offset K]
 //                      [--variants V1;V2;...] [--refs sh,veh]
-// A variant is MODE[:option=value,...] with options reroute=backward|forward.
+// A variant is MODE[:option=value,...] with options reroute=backward|forward, revision=state|avoid,
+// heuristic=union|mean.
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -41,6 +42,8 @@ struct Variant {
   Mode mode = Mode::GEGRH;
   PlannerParams overrides;  // only the fields the options name are taken from here
   bool setReroute = false;
+  bool setRevision = false;
+  bool setHeuristic = false;
 };
 
 // Parses "gegrh:reroute=forward"; returns false with a message on stderr when it cannot.
@@ -66,6 +69,22 @@ bool parseVariant(const std::string& text, Variant& v) {
       }
       v.overrides.goalReroutes = r.value();
       v.setReroute = true;
+    } else if (key == "revision") {
+      auto r = parseRevisionScope(value);
+      if (!r.ok()) {
+        std::cerr << r.error().message << "\n";
+        return false;
+      }
+      v.overrides.revisionScope = r.value();
+      v.setRevision = true;
+    } else if (key == "heuristic") {
+      auto r = parseHypothesisHeuristic(value);
+      if (!r.ok()) {
+        std::cerr << r.error().message << "\n";
+        return false;
+      }
+      v.overrides.hypothesisHeuristic = r.value();
+      v.setHeuristic = true;
     } else {
       std::cerr << "unknown option '" << key << "' in variant " << text << "\n";
       return false;
@@ -76,6 +95,8 @@ bool parseVariant(const std::string& text, Variant& v) {
 
 void apply(const Variant& v, PlannerParams& p) {
   if (v.setReroute) p.goalReroutes = v.overrides.goalReroutes;
+  if (v.setRevision) p.revisionScope = v.overrides.revisionScope;
+  if (v.setHeuristic) p.hypothesisHeuristic = v.overrides.hypothesisHeuristic;
 }
 
 struct Run {
@@ -107,7 +128,7 @@ int main(int argc, char** argv) {
   std::vector<std::size_t> hypsList{2, 3};
   double timeLimit = 1.0;
   int every = 8, offset = 0;
-  std::vector<std::string> variantTexts{"gegrh:reroute=forward", "gegrh:reroute=backward"};
+  std::vector<std::string> variantTexts{"gegrh:reroute=forward,revision=state,heuristic=union", "gegrh"};
   std::vector<std::string> refs{"sh", "veh"};
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
@@ -116,7 +137,8 @@ int main(int argc, char** argv) {
       std::cout << "Usage: bench_reroute [DATASET] [--hyps 2,3] [--time-limit S] [--every N] [--offset K]\n"
                    "                     [--variants V1;V2;...] [--refs sh,veh]\n"
                    "Plans every N-th problem (from index K) of DATASET (default datasets/field221, N = 8)\n"
-                   "in each variant MODE[:reroute=backward|forward], back to back in a rotating order, and\n"
+                   "in each variant MODE[:reroute=backward|forward,revision=state|avoid,heuristic=union|mean],\n"
+                   "back to back in a rotating order, and\n"
                    "prints means and paired ratios against the first variant. --refs: modes planned once\n"
                    "per problem with the problem's own options, for reference (empty: none).\n";
       return 0;
