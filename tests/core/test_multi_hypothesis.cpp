@@ -197,6 +197,12 @@ Problem goalEdgeWorld(const CostMap& primary) {
   // secondary reroute's cost depends on where the path meets the wall, as in the paper's grid.
   p.vehicle.maxSpeed = 2.0;
   p.lattice.speedLevels = {0.5, 1.0, 2.0};
+  // The paper's figure is for the paper's Graph Revision and heuristic. With revision_scope
+  // avoid, once the wall is marked no later path valid in the secondary may break it there, so
+  // GEGRH cannot try a crossing nearer the edge and takes VEH's way round; with the mean
+  // heuristic alone it keeps SH's line through the wall's middle (docs/algorithms.md, "GEGRH").
+  p.planner.revisionScope = RevisionScope::State;
+  p.planner.hypothesisHeuristic = HypothesisHeuristic::Union;
   return p;
 }
 
