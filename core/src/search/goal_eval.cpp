@@ -31,71 +31,6 @@ void Engine::primaryTrajectoryOf(const std::vector<NodeId>& path, GoalRecord& re
   }
 }
 
-RerouteResult Engine::reroute(std::size_t h, NodeId fromNode, const LatticeState& from,
-                              std::optional<LatticeState> target, NodeId targetNode) {
-  RerouteRequest req;
-  req.hypothesis = h;
-  req.fromNode = fromNode;
-  req.from = from;
-  req.target = target;
-  req.targetNode = targetNode;
-  req.epsilon = epsilon_;
-  req.maxExpansions = params_.rerouteMaxExpansions;
-  if (!target) space_.prepareHeuristicFor(h);  // once per hypothesis, outside the reroute's budget
-  const auto now = std::chrono::steady_clock::now();
-  if (stop_.deadline == std::chrono::steady_clock::time_point::max()) {
-    req.deadline = stop_.deadline;
-  } else {
-    const auto remaining = stop_.deadline > now ? stop_.deadline - now : std::chrono::steady_clock::duration::zero();
-    req.deadline = now + std::chrono::duration_cast<std::chrono::steady_clock::duration>(remaining * params_.rerouteTimeShare);
-  }
-  RerouteResult r = rerouter_.run(req);
-  ++stats_.reroutes;
-  stats_.rerouteExpansions += r.expansions;
-  if (!r.success) ++stats_.failedReroutes;
-  return r;
-}
-
-RerouteResult Engine::rerouteWithBackoff(std::size_t h, const std::vector<NodeId>& chain,
-                                         std::optional<LatticeState> target, NodeId targetNode, NodeId& usedFrom) {
-  const VehicleParams& v = space_.vehicle();
-  const double speed = space_.speed(nodes_[chain.front()].state);
-  const double backoff = speed * speed / (2.0 * v.maxDeceleration) + v.minTurningRadius;
-  // Distance travelled back along the history to each element of the chain.
-  std::vector<double> back(chain.size(), 0.0);
-  for (std::size_t k = 1; k < chain.size(); ++k) {
-    const Pose2 a = space_.pose(nodes_[chain[k - 1]].state);
-    const Pose2 b = space_.pose(nodes_[chain[k]].state);
-    back[k] = back[k - 1] + std::hypot(a.x - b.x, a.y - b.y);
-  }
-  RerouteResult r;
-  std::size_t k = 0;
-  for (int attempt = 0; attempt < 3; ++attempt) {
-    if (attempt > 0) {
-      const double wanted = attempt * backoff;
-      const std::size_t prev = k;
-      while (k + 1 < chain.size() && back[k] < wanted) ++k;
-      if (k == prev) break;  // reached the start: nowhere further back to try
-    }
-    const NodeId from = chain[k];
-    usedFrom = from;
-    if (!target) {
-      const std::uint64_t key = (static_cast<std::uint64_t>(from) << 4) | h;
-      if (auto it = goalRerouteCache_.find(key); it != goalRerouteCache_.end()) {
-        r = it->second;
-      } else {
-        r = reroute(h, from, nodes_[from].state, std::nullopt, kNoNode);
-        goalRerouteCache_.emplace(key, r);
-      }
-    } else {
-      r = reroute(h, from, nodes_[from].state, target, targetNode);
-    }
-    r.fromNode = from;
-    if (r.success) break;
-  }
-  return r;
-}
-
 void Engine::acceptSolution(NodeId n) {
   const Node& node = nodes_[n];
   if (!haveSolution_) {
@@ -141,6 +76,11 @@ void Engine::evaluateGoal(NodeId n) {
   GoalRecord rec;
   std::size_t firstDivergence = path.size();  // index along path of the earliest divergence
   for (std::size_t h = 0; h < hyps_; ++h) {
+    if ((lostAtStart_ >> h) & 1u) {  // failed from the start: the penalty is already in gh[h]
+      rec.cost[h] = nodes_[n].gh[h];
+      rec.failed[h] = true;
+      continue;
+    }
     // The divergence point: the last node up to which the path is valid in h.
     std::size_t i = 1;
     if (mode_ == Mode::PEH) {
@@ -163,6 +103,7 @@ void Engine::evaluateGoal(NodeId n) {
     }
     const NodeId d = mode_ == Mode::PEH ? nodes_[n].hDivergence[h] : path[i - 1];
     if (mode_ != Mode::PEH) firstDivergence = std::min(firstDivergence, i - 1);
+    if (avoidsDisputes()) markDisputed(h, path[i - 1], path[i]);  // GEGRH: what h disputes
     if (emitter_.on()) emitter_.emit(0, DivergenceFound{n, static_cast<std::uint32_t>(h), d});
     // Reroute from divergence point to goal (backing off along the history if it cannot).
     std::vector<NodeId> chain;
@@ -220,7 +161,9 @@ void Engine::evaluateGoal(NodeId n) {
   // lower (without this, only paths nominally cheaper than the first one could ever reach this
   // goal state again, and GEH kept SH's path: docs/algorithms.md, "The goal node's cost").
   if (primaryValid) nodes_[n].g = cost;
-  // Otherwise no trajectory valid in the primary hypothesis ends here and the candidate is dropped.
+  // Otherwise no trajectory valid in the primary hypothesis ends here along this path and the
+  // candidate is dropped; the goal state stays open to other paths (Node::dropped).
+  nodes_[n].dropped = !primaryValid;
   if (emitter_.on()) emitter_.emit(0, GoalEdgeCostUpdated{n, std::move(costs), cost, candidate});
   if (!primaryValid) return;
   // GEGRH: perform the graph revision step from the first divergence point of all hypotheses.
@@ -241,22 +184,37 @@ void Engine::reviseGraph(NodeId goal, NodeId divergence) {
   children_[newParent].push_back(goal);
   // 4: n_d.RemoveNodeDescendents(OPEN, CLOSED)
   std::vector<NodeId> removed;
+  auto remove = [&](NodeId c) {
+    Node& child = nodes_[c];
+    open_.remove(c);
+    child.status = NodeStatus::Removed;
+    child.g = kInf;
+    child.gh.fill(kInf);  // the parent pointer is kept: earlier candidates' paths run through it
+    child.evaluated = false;
+    child.goalRecord = -1;
+    removed.push_back(c);
+  };
+  auto removable = [&](NodeId c) {
+    const Node& child = nodes_[c];
+    // Marked invalid by an earlier revision: stays so. An earlier candidate keeps its own
+    // composite edge.
+    return c != goal && child.status != NodeStatus::Removed && child.status != NodeStatus::Invalid && !child.evaluated;
+  };
   std::vector<NodeId> stack{divergence};
+  // GEGRH with disputed ground: every other path that breaks a hypothesis on marked ground from a
+  // node still valid there was generated before the mark; it leaves the graph too (disputes.cpp).
+  const std::vector<NodeId> stale = avoidsDisputes() ? staleDivergences() : std::vector<NodeId>{};
+  for (NodeId c : stale) {
+    if (!removable(c)) continue;
+    remove(c);
+    stack.push_back(c);
+  }
   while (!stack.empty()) {
     const NodeId p = stack.back();
     stack.pop_back();
     for (NodeId c : children_[p]) {
-      Node& child = nodes_[c];
-      if (child.parent != p || c == goal || child.status == NodeStatus::Removed) continue;
-      if (child.status == NodeStatus::Invalid) continue;  // marked invalid by an earlier revision: stays so
-      if (child.evaluated) continue;  // an earlier candidate keeps its own composite edge
-      open_.remove(c);
-      child.status = NodeStatus::Removed;
-      child.g = kInf;
-      child.gh.fill(kInf);  // the parent pointer is kept: earlier candidates' paths run through it
-      child.evaluated = false;
-      child.goalRecord = -1;
-      removed.push_back(c);
+      if (nodes_[c].parent != p || !removable(c)) continue;
+      remove(c);
       stack.push_back(c);
     }
     children_[p].clear();
