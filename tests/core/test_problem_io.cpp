@@ -286,9 +286,10 @@ TEST_F(ProblemIo, GegrhOptionsAreReadWrittenWhenNotDefaultAndChecked) {
 
   auto d = parse(minimal());
   ASSERT_TRUE(d.ok());
-  EXPECT_EQ(d->planner.goalReroutes, RerouteSearch::Backward);
-  EXPECT_EQ(d->planner.revisionScope, RevisionScope::Avoid);
-  EXPECT_EQ(d->planner.hypothesisHeuristic, HypothesisHeuristic::Mean);
+  // The defaults are the paper's algorithm.
+  EXPECT_EQ(d->planner.goalReroutes, RerouteSearch::Forward);
+  EXPECT_EQ(d->planner.revisionScope, RevisionScope::State);
+  EXPECT_EQ(d->planner.hypothesisHeuristic, HypothesisHeuristic::Union);
   ASSERT_TRUE(writeProblem(*d, dir_ / "d.json").ok());
   std::ifstream is(dir_ / "d.json");
   const json w = json::parse(is);

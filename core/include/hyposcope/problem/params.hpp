@@ -76,9 +76,10 @@ struct PlannerParams {
   double rerouteTimeShare = 0.25;  // fraction of the remaining time one reroute may use
   std::int64_t rerouteMaxExpansions = 20000;
   double failedReroutePenalty = 60.0;  // s: cost charged to a hypothesis whose reroute failed
-  RerouteSearch goalReroutes = RerouteSearch::Backward;
-  RevisionScope revisionScope = RevisionScope::Avoid;
-  HypothesisHeuristic hypothesisHeuristic = HypothesisHeuristic::Mean;
+  // The defaults are the paper's GEGRH; the other values are measured options (docs/algorithms.md).
+  RerouteSearch goalReroutes = RerouteSearch::Forward;
+  RevisionScope revisionScope = RevisionScope::State;
+  HypothesisHeuristic hypothesisHeuristic = HypothesisHeuristic::Union;
   bool operator==(const PlannerParams&) const = default;
 };
 
