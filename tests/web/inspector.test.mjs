@@ -159,6 +159,75 @@ test('the help lists exactly the key map of docs/shortcuts.md, and keys move', a
   assert.deepEqual(pageErrors, []);
 });
 
+// Waits until the URL's region differs from `previous` and the picture of that region is on
+// screen with no preview transform left.
+function waitRegionShown(page, previous) {
+  return page.waitForFunction((prev) => {
+    const r = new URL(document.getElementById('share-link').value).searchParams.get('region');
+    const s = window.hyposcopeSnapshots;
+    const q = `region=${encodeURIComponent(r)}`;
+    return r && r !== prev && s.shown && (s.shown.includes(`${q}&`) || s.shown.endsWith(q)) && !s.loading
+      && document.getElementById('snapshot').style.transform === '';
+  }, previous, { timeout: 20000 });
+}
+
+test('the wheel zooms around the pointer, a drag pans, and the link keeps the region', async () => {
+  const page = await openPage(`${BASE}/`);
+  const trace = await page.$eval('#trace', (s) => [...s.options].map((o) => o.value).find((v) => v.includes('gegrh')));
+  await page.selectOption('#trace', trace);
+  await page.waitForSelector('body[data-trace="ended"]', { timeout: 30000 });
+  await page.keyboard.press('End');
+  const last = await lastStep(page);
+  await waitShown(page, last);
+  const whole = await pixelHash(page);
+  const regionOf = async () => new URL(await page.inputValue('#share-link')).searchParams.get('region');
+  const box = await page.locator('#snapshot').boundingBox();
+  const spanOf = (r) => { const [x0, , x1] = r.split(',').map(Number); return x1 - x0; };
+  // The layout of the picture on screen: its URL with snapshot.png replaced by layout.
+  const shownLayout = () => page.evaluate(async () => {
+    const res = await fetch(window.hyposcopeSnapshots.shown.replace('/snapshot.png', '/layout'));
+    return (await res.json()).panels[0];
+  });
+  const wholePanel = await shownLayout();
+
+  // Zoom in: three notches up over the first panel.
+  await page.mouse.move(box.x + box.width * 0.25, box.y + box.height * 0.5);
+  for (let i = 0; i < 3; i += 1) await page.mouse.wheel(0, -100);
+  await waitRegionShown(page, null);
+  const zoomed = await regionOf();
+  assert.ok(zoomed, 'the link holds the zoomed region');
+  const wholeSpan = wholePanel.region[2] - wholePanel.region[0];
+  assert.ok(Math.abs(spanOf(zoomed) - wholeSpan / 1.25 ** 3) < 0.02 * wholeSpan, `three notches in: ${wholeSpan} m -> ${zoomed}`);
+  assert.notEqual(await pixelHash(page), whole, 'zooming changed the picture');
+  await page.screenshot({ path: join(OUT, 'inspector_zoomed.png') });
+
+  // Pan: a drag to the right moves the region to the left by the dragged distance, same span.
+  const before = await pixelHash(page);
+  const zoomedPanel = await shownLayout();
+  const cssToImage = await page.$eval('#snapshot', (i) => i.naturalWidth / i.getBoundingClientRect().width);
+  await page.mouse.move(box.x + box.width * 0.25, box.y + box.height * 0.5);
+  await page.mouse.down();
+  await page.mouse.move(box.x + box.width * 0.25 + 120, box.y + box.height * 0.5, { steps: 6 });
+  await page.mouse.up();
+  await waitRegionShown(page, zoomed);
+  const panned = await regionOf();
+  assert.ok(Math.abs(spanOf(panned) - spanOf(zoomed)) < 1e-2 * spanOf(zoomed), `a pan keeps the scale: ${zoomed} -> ${panned}`);
+  const shift = Number(zoomed.split(',')[0]) - Number(panned.split(',')[0]);
+  const expected = (120 * cssToImage) / zoomedPanel.scale;
+  assert.ok(Math.abs(shift - expected) < 0.05 * expected, `a 120 px drag to the right moves the region ${expected} m left: ${shift} m`);
+  assert.notEqual(await pixelHash(page), before, 'panning changed the picture');
+  const node = await page.$eval('#node-details', (d) => d.children.length);
+  assert.equal(node, 0, 'a drag is not a click on a node');
+
+  // The link reproduces the zoomed and panned view.
+  const again = await openPage(await page.inputValue('#share-link'));
+  await waitShown(again, last);
+  assert.equal(await pixelHash(again), await pixelHash(page));
+  await again.close();
+  await page.close();
+  assert.deepEqual(pageErrors, []);
+});
+
 test('compare two modes, and the benchmark box plots', async () => {
   const page = await openPage(`${BASE}/?dataset=demo&problem=demo-d00_c02&hypotheses=2`);
   await page.click('.tabs [data-tab="compare"]');

@@ -5,6 +5,7 @@ import { api, query, enc } from './api.js';
 import { readUrlState, writeUrlState, urlFor } from './url_state.js';
 import { installKeys, fillHelp } from './keys.js';
 import { SnapshotView } from './snapshot.js';
+import { MapView } from './map_view.js';
 import { Sidebar } from './sidebar.js';
 import { Timeline } from './timeline.js';
 import { setupCompare } from './compare.js';
@@ -26,7 +27,7 @@ export const app = {
   width: 1024,
 };
 
-let snapshot, sidebar, timeline, pollTimer = null, openToken = 0;
+let snapshot, mapView, sidebar, timeline, pollTimer = null, openToken = 0;
 
 export function status(message, error = false) {
   const s = $('status');
@@ -79,6 +80,16 @@ export function setStep(k, { user = true } = {}) {
   if (user && app.growing) app.following = step === app.events - 1;
   app.view.step = step;
   refresh();
+}
+
+// Pan and zoom: the new region, and the URL of the picture that will show it (null when no
+// picture will come).
+function setRegion(region) {
+  if (!app.view.trace || app.events === 0) return null;
+  app.view.region = region;
+  refresh();
+  const url = snapshotUrl(app.view.step);
+  return url === snapshot.shown ? null : url;
 }
 
 export function setView(changes) {
@@ -233,7 +244,9 @@ function syncPlanForm(info) {
 async function init() {
   snapshot = new SnapshotView($('snapshot'));
   timeline = new Timeline(app, { setStep, refresh, status, openTrace });
-  sidebar = new Sidebar(app, { setStep, setView, refresh, status, snapshot });
+  sidebar = new Sidebar(app, { setStep, setView, refresh, status, snapshot, wasDrag: () => mapView.consumeDrag() });
+  mapView = new MapView($('snapshot'), { snapshot, view: () => ({ trace: app.view.trace, step: app.view.step, params: viewParams() }),
+                                         setRegion });
   fillHelp($('help-keys'));
   try {
     app.meta = await api.meta();

@@ -49,7 +49,7 @@ export class Sidebar {
       if (text) this.addBreakpoint(text);
       $('breakpoint-text').value = '';
     });
-    this.hooks.snapshot.img.addEventListener('click', (e) => this.pick(e));
+    this.hooks.snapshot.img.addEventListener('click', (e) => { if (!this.hooks.wasDrag()) this.pick(e); });
   }
 
   showTab(name) {
