@@ -100,9 +100,9 @@ Round runRound(const char* name, int port, const std::vector<std::vector<std::st
 }
 
 void print(const Round& r) {
-  std::printf("  %-34s %2d client%s %5zu requests %7.1f req/s   p50 %7.1f ms   p99 %7.1f ms%s\n", r.name, r.clients,
+  std::printf("  %-34s %2d client%s %5zu requests %7.1f req/s   p50 %7.1f ms   p99 %7.1f ms   max %7.1f ms%s\n", r.name, r.clients,
               r.clients == 1 ? " " : "s", r.ms.size(), r.ms.size() / std::max(1e-9, r.seconds), percentile(r.ms, 50),
-              percentile(r.ms, 99), r.failures ? ("   " + std::to_string(r.failures) + " FAILED").c_str() : "");
+              percentile(r.ms, 99), percentile(r.ms, 100), r.failures ? ("   " + std::to_string(r.failures) + " FAILED").c_str() : "");
   if (r.parts.empty()) return;
   std::printf("  %-34s   medians:", "");
   for (const char* k : {"scene", "queue", "render", "encode"}) {

@@ -3,6 +3,8 @@
 // the shutdown order (plans cancelled, connections drained, workers joined).
 #include "hyposcope/server/inspection_server.hpp"
 
+#include <sys/socket.h>
+
 #include <atomic>
 #include <chrono>
 #include <ctime>
@@ -41,6 +43,13 @@ struct InspectionServer::Impl {
   std::atomic<bool> runEntered{false};
   std::atomic<bool> runReturned{false};
   std::once_flag stopOnce;
+  int listenSocket = -1;  // the socket httplib made last, for the longer backlog
+  static constexpr int kListenBacklog = 128;
+
+  int listened(int port) const {
+    if (port > 0 && listenSocket >= 0) ::listen(listenSocket, kListenBacklog);
+    return port;
+  }
 
   void logRequest(const httplib::Request& req, const httplib::Response& res) {
     const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - requestStarted).count();
@@ -53,6 +62,15 @@ struct InspectionServer::Impl {
   }
 
   void configure() {
+    // Debian's httplib listens with a backlog of 5: a browser's 6 connections (or 8 clients)
+    // opened at once overflow it and wait a second for the SYN-ACK to be sent again. bind()
+    // lists the socket again with a longer queue. SO_REUSEADDR only (httplib's default also sets
+    // SO_REUSEPORT, which lets a second server take a port that is in use).
+    http.set_socket_options([this](int sock) {
+      int yes = 1;
+      ::setsockopt(sock, SOL_SOCKET, SO_REUSEADDR, &yes, sizeof yes);
+      listenSocket = sock;
+    });
     const int threads = ctx.options.httpThreads;
     http.new_task_queue = [threads] { return new httplib::ThreadPool(static_cast<std::size_t>(threads)); };
     http.set_payload_max_length(std::max(ctx.options.maxUploadBytes, ctx.options.maxJsonBytes));
@@ -130,7 +148,7 @@ Result<std::unique_ptr<InspectionServer>> InspectionServer::create(ServerOptions
 Result<int> InspectionServer::bind() {
   const ServerOptions& o = impl_->ctx.options;
   if (o.port == 0) {
-    const int port = impl_->http.bind_to_any_port(o.host);
+    const int port = impl_->listened(impl_->http.bind_to_any_port(o.host));
     if (port <= 0) return makeError(ErrorKind::Io, "cannot listen on " + o.host + " (any port)");
     return port;
   }
@@ -138,7 +156,7 @@ Result<int> InspectionServer::bind() {
     return makeError(ErrorKind::Io, "cannot listen on " + o.host + ":" + std::to_string(o.port) +
                                         " (in use? try --port 0 for a free one)");
   }
-  return o.port;
+  return impl_->listened(o.port);
 }
 
 void InspectionServer::run() {

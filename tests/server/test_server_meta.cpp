@@ -137,5 +137,21 @@ TEST_F(ServerMeta, OneLogLinePerRequest) {
   EXPECT_NE(log.find("127.0.0.1"), std::string::npos) << log;
 }
 
+TEST_F(ServerMeta, APortInUseIsRefusedWithAMessage) {
+  server::ServerOptions second = options_;
+  second.port = port_;
+  second.tracesDir = dir_ / "traces2";
+  auto s = server::InspectionServer::create(second);
+  ASSERT_TRUE(s.ok()) << s.error().message;
+  auto port = (*s)->bind();
+  ASSERT_FALSE(port.ok()) << "a second server took port " << port_;
+  EXPECT_NE(port.error().message.find(std::to_string(port_)), std::string::npos) << port.error().message;
+  EXPECT_NE(port.error().message.find("in use"), std::string::npos) << port.error().message;
+  // The first one still answers.
+  auto r = client_->Get("/api/v1/health");
+  ASSERT_TRUE(r);
+  EXPECT_EQ(r->status, 200);
+}
+
 }  // namespace
 }  // namespace hyposcope::testing
