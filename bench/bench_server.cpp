@@ -31,6 +31,7 @@
 
 #include "hyposcope/base/build_info.hpp"
 #include "hyposcope/server/inspection_server.hpp"
+#include "hyposcope/world/png_codec.hpp"
 
 using namespace hyposcope;
 using Clock = std::chrono::steady_clock;
@@ -115,6 +116,29 @@ std::string snapshotUrl(const std::string& id, std::uint64_t step) {
   return "/api/v1/traces/" + id + "/snapshot.png?size=1024x768&step=" + std::to_string(step);
 }
 
+// PNG encoding of one snapshot (decoded from the server's PNG) at both efforts: ms and bytes.
+void compareEncoding(const std::string& png) {
+  const std::vector<std::uint8_t> bytes(png.begin(), png.end());
+  auto image = decodePng(bytes, "snapshot");
+  if (!image) return;
+  std::printf("\nPNG encoding of one %dx%d snapshot (median of 9):\n", image->width, image->height);
+  double base = 0.0;
+  for (const auto& [name, effort] : {std::pair{"default (level 6, adaptive filters)", PngEffort::Default},
+                                     std::pair{"fast (level 1, Up filter)", PngEffort::Fast}}) {
+    std::vector<double> ms;
+    std::size_t size = 0;
+    for (int i = 0; i < 9; ++i) {
+      const auto t = Clock::now();
+      auto out = encodePng(*image, effort);
+      ms.push_back(std::chrono::duration<double, std::milli>(Clock::now() - t).count());
+      size = out ? out->size() : 0;
+    }
+    const double median = percentile(ms, 50);
+    if (base == 0.0) base = median;
+    std::printf("  %-36s %7.1f ms  %8zu bytes  (%.2fx the default's speed)\n", name, median, size, base / median);
+  }
+}
+
 // Steps no earlier round asked for, spread over the whole trace: `count` per client, in
 // scrubbing order (client c drags over its own stretch, events / (clients * count) a move) or
 // the same steps shuffled. `offset` differs per round, so no cache holds them.
@@ -194,6 +218,7 @@ int main(int argc, char** argv) {
     print(rounds.back());
     offset += 3;
   }
+  compareEncoding(client.Get(snapshotUrl(id, events / 2).c_str())->body);
   std::printf("\nthe same step again (snapshot cache), and revalidated (If-None-Match: 304):\n");
   const std::vector<std::vector<std::string>> same(8, std::vector<std::string>(static_cast<std::size_t>(requests), snapshotUrl(id, 11)));
   print(runRound("cached", port, {same[0]}));

@@ -21,7 +21,7 @@ struct RgbaImage {
 
 [[nodiscard]] Result<std::vector<std::uint8_t>> encodePng(const RgbaImage& image);
 // How hard libpng works. Default: zlib level 6 with adaptive row filters (what files get). Fast:
-// level 1 with the Up filter, for images made on request (the server's snapshots): about 3.5x
+// level 1 with the Up filter, for images made on request (the server's snapshots): several times
 // faster on a search snapshot at about the same size (docs/server.md, "Measured").
 enum class PngEffort : std::uint8_t { Default, Fast };
 [[nodiscard]] Result<std::vector<std::uint8_t>> encodePng(const RgbaImage& image, PngEffort effort);
