@@ -81,6 +81,19 @@ TEST(PngCodec, RgbaRoundTripIsExact) {
   EXPECT_EQ(*back, img);
 }
 
+TEST(PngCodec, FastEffortRoundTripsExactlyAndDiffersFromTheDefault) {
+  const RgbaImage img = patternImage(64, 48);
+  auto fast = encodePng(img, PngEffort::Fast);
+  auto usual = encodePng(img, PngEffort::Default);
+  ASSERT_TRUE(fast.ok()) << fast.error().describe();
+  ASSERT_TRUE(usual.ok()) << usual.error().describe();
+  EXPECT_NE(*fast, *usual);  // other compression settings, so other bytes
+  auto back = decodePng(*fast, "mem");
+  ASSERT_TRUE(back.ok()) << back.error().describe();
+  EXPECT_EQ(*back, img);
+  EXPECT_FALSE(encodePng(RgbaImage{}, PngEffort::Fast).ok());
+}
+
 TEST(PngCodec, GreyEncoderDecodesToEqualRgbChannels) {
   std::vector<std::uint8_t> grey(16 * 3);
   for (std::size_t i = 0; i < grey.size(); ++i) grey[i] = static_cast<std::uint8_t>(i * 5);
