@@ -31,6 +31,7 @@
 
 #include "hyposcope/base/build_info.hpp"
 #include "hyposcope/server/inspection_server.hpp"
+#include "hyposcope/world/png_codec.hpp"
 
 using namespace hyposcope;
 using Clock = std::chrono::steady_clock;
@@ -100,9 +101,9 @@ Round runRound(const char* name, int port, const std::vector<std::vector<std::st
 }
 
 void print(const Round& r) {
-  std::printf("  %-34s %2d client%s %5zu requests %7.1f req/s   p50 %7.1f ms   p99 %7.1f ms%s\n", r.name, r.clients,
+  std::printf("  %-34s %2d client%s %5zu requests %7.1f req/s   p50 %7.1f ms   p99 %7.1f ms   max %7.1f ms%s\n", r.name, r.clients,
               r.clients == 1 ? " " : "s", r.ms.size(), r.ms.size() / std::max(1e-9, r.seconds), percentile(r.ms, 50),
-              percentile(r.ms, 99), r.failures ? ("   " + std::to_string(r.failures) + " FAILED").c_str() : "");
+              percentile(r.ms, 99), percentile(r.ms, 100), r.failures ? ("   " + std::to_string(r.failures) + " FAILED").c_str() : "");
   if (r.parts.empty()) return;
   std::printf("  %-34s   medians:", "");
   for (const char* k : {"scene", "queue", "render", "encode"}) {
@@ -113,6 +114,29 @@ void print(const Round& r) {
 
 std::string snapshotUrl(const std::string& id, std::uint64_t step) {
   return "/api/v1/traces/" + id + "/snapshot.png?size=1024x768&step=" + std::to_string(step);
+}
+
+// PNG encoding of one snapshot (decoded from the server's PNG) at both efforts: ms and bytes.
+void compareEncoding(const std::string& png) {
+  const std::vector<std::uint8_t> bytes(png.begin(), png.end());
+  auto image = decodePng(bytes, "snapshot");
+  if (!image) return;
+  std::printf("\nPNG encoding of one %dx%d snapshot (median of 9):\n", image->width, image->height);
+  double base = 0.0;
+  for (const auto& [name, effort] : {std::pair{"default (level 6, adaptive filters)", PngEffort::Default},
+                                     std::pair{"fast (level 1, Up filter)", PngEffort::Fast}}) {
+    std::vector<double> ms;
+    std::size_t size = 0;
+    for (int i = 0; i < 9; ++i) {
+      const auto t = Clock::now();
+      auto out = encodePng(*image, effort);
+      ms.push_back(std::chrono::duration<double, std::milli>(Clock::now() - t).count());
+      size = out ? out->size() : 0;
+    }
+    const double median = percentile(ms, 50);
+    if (base == 0.0) base = median;
+    std::printf("  %-36s %7.1f ms  %8zu bytes  (%.2fx the default's speed)\n", name, median, size, base / median);
+  }
 }
 
 // Steps no earlier round asked for, spread over the whole trace: `count` per client, in
@@ -194,6 +218,7 @@ int main(int argc, char** argv) {
     print(rounds.back());
     offset += 3;
   }
+  compareEncoding(client.Get(snapshotUrl(id, events / 2).c_str())->body);
   std::printf("\nthe same step again (snapshot cache), and revalidated (If-None-Match: 304):\n");
   const std::vector<std::vector<std::string>> same(8, std::vector<std::string>(static_cast<std::size_t>(requests), snapshotUrl(id, 11)));
   print(runRound("cached", port, {same[0]}));
