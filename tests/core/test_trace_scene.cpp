@@ -185,15 +185,13 @@ bool sameContent(const Layer& a, const Layer& b) {
 
 // Every incremental update equals the scene built from nothing at that step, whichever way the
 // steps go; stepping forward rebuilds a block or two and keeps the other layers' content ids.
-TEST(TraceScene, IncrementalUpdatesEqualAFreshBuild) {
-  // A search large enough for many blocks of nodes.
+// Steps forward, back and at random through a GEGRH search large enough for many blocks of
+// nodes, around its last graph revision, and compares each incremental scene with a fresh build.
+void checkIncrementalEqualsFresh(RevisionScope scope) {
   Planned pl;
   pl.problem = readProblem(std::string(HYPOSCOPE_SOURCE_DIR) + "/datasets/demo/demo-d00_c05.json").value();
   pl.problem.planner.mode = Mode::GEGRH;
-  // With revision_scope avoid the incremental scene's region differs from a fresh build's after
-  // the last revision of this trace (cause not found: the builder or the replay of those
-  // revisions); this test checks the paper's.
-  pl.problem.planner.revisionScope = RevisionScope::State;
+  pl.problem.planner.revisionScope = scope;
   RecordingSink sink;
   (void)makePlanner(Mode::GEGRH)->solve(pl.problem, StopCondition::none(), &sink);
   pl.trace = Trace::fromEvents(traceMetadata(pl.problem), sink.take());
@@ -253,6 +251,14 @@ TEST(TraceScene, IncrementalUpdatesEqualAFreshBuild) {
   }
   EXPECT_GT(singleSteps, 50u);
   EXPECT_GT(keptIds, singleSteps / 2);
+}
+
+TEST(TraceScene, IncrementalUpdatesEqualAFreshBuild) { checkIncrementalEqualsFresh(RevisionScope::State); }
+
+// Revisions that mark disputed ground remove nodes that were created late; stepping back past
+// them must rebuild the block that held them.
+TEST(TraceScene, IncrementalUpdatesEqualAFreshBuildWhenRevisionsAvoidDisputes) {
+  checkIncrementalEqualsFresh(RevisionScope::Avoid);
 }
 
 // The trace's own metadata finds its problem: the file it names, else the problem it records;

@@ -156,7 +156,11 @@ std::size_t TraceSceneBuilder::Impl::refreshBlocks(const TraceState& s, ContextI
     std::vector<NodeId> changed;
     s.nodesChangedBetween(*step, c, changed);
     for (NodeId id : changed) {
-      if (id < count) dirty[id / kSceneBlockNodes] = 1;
+      if (id < count) {
+        dirty[id / kSceneBlockNodes] = 1;
+      } else if (n > 0) {
+        dirty[n - 1] = 1;  // stepping back past a node's creation: the last block loses it
+      }
     }
   }
   blocks.resize(n);
