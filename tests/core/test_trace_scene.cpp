@@ -187,11 +187,13 @@ bool sameContent(const Layer& a, const Layer& b) {
 // steps go; stepping forward rebuilds a block or two and keeps the other layers' content ids.
 // Steps forward, back and at random through a GEGRH search large enough for many blocks of
 // nodes, around its last graph revision, and compares each incremental scene with a fresh build.
-void checkIncrementalEqualsFresh(RevisionScope scope) {
+// `reuse`: also expect most single steps to keep the tree blocks' content ids.
+void checkIncrementalEqualsFresh(RevisionScope scope, RerouteSearch reroutes, bool reuse) {
   Planned pl;
   pl.problem = readProblem(std::string(HYPOSCOPE_SOURCE_DIR) + "/datasets/demo/demo-d00_c05.json").value();
   pl.problem.planner.mode = Mode::GEGRH;
   pl.problem.planner.revisionScope = scope;
+  pl.problem.planner.goalReroutes = reroutes;
   RecordingSink sink;
   (void)makePlanner(Mode::GEGRH)->solve(pl.problem, StopCondition::none(), &sink);
   pl.trace = Trace::fromEvents(traceMetadata(pl.problem), sink.take());
@@ -250,15 +252,20 @@ void checkIncrementalEqualsFresh(RevisionScope scope) {
     previous = k;
   }
   EXPECT_GT(singleSteps, 50u);
-  EXPECT_GT(keptIds, singleSteps / 2);
+  if (reuse) {
+    EXPECT_GT(keptIds, singleSteps / 2);
+  }
 }
 
-TEST(TraceScene, IncrementalUpdatesEqualAFreshBuild) { checkIncrementalEqualsFresh(RevisionScope::State); }
+TEST(TraceScene, IncrementalUpdatesEqualAFreshBuild) {
+  checkIncrementalEqualsFresh(RevisionScope::State, RerouteSearch::Forward, true);
+}
 
-// Revisions that mark disputed ground remove nodes that were created late; stepping back past
-// them must rebuild the block that held them.
+// With backward reroutes and revisions that mark disputed ground, stepping back past a node's
+// creation must rebuild the block that held it (it did not). Fewer single steps keep their
+// blocks' ids around this trace's last revision (28 of 78 measured), so reuse is not asserted.
 TEST(TraceScene, IncrementalUpdatesEqualAFreshBuildWhenRevisionsAvoidDisputes) {
-  checkIncrementalEqualsFresh(RevisionScope::Avoid);
+  checkIncrementalEqualsFresh(RevisionScope::Avoid, RerouteSearch::Backward, false);
 }
 
 // The trace's own metadata finds its problem: the file it names, else the problem it records;
