@@ -11,7 +11,7 @@ chromium=${HYPOSCOPE_CHROMIUM:-/usr/bin/chromium}
 command -v node >/dev/null && command -v npm >/dev/null && [[ -x "$chromium" ]] ||
   { echo "  skipped: needs node, npm and $chromium (tools/install-deps.sh)"; exit 0; }
 mkdir -p "$npm_dir"
-cp "$here/tests/web/package.json" "$here/tests/web/package-lock.json" "$here/tests/web/browser.mjs" \
+cp "$here/tests/web/package.json" "$here/tests/web/package-lock.json" "$here/tests/web/fixtures/browser.mjs" \
    "$here/bench/bench_scrub.mjs" "$npm_dir/"
 if ! cmp -s "$here/tests/web/package-lock.json" "$npm_dir/node_modules/.package-lock.json.installed" 2>/dev/null; then
   (cd "$npm_dir" && npm ci --no-audit --no-fund --loglevel=error)

@@ -19,7 +19,7 @@ command -v npm >/dev/null || { echo "web tests skipped: npm is not installed (to
 # npm ci into a copy inside the build folder, so the source tree gets no node_modules.
 work="$output/npm"
 mkdir -p "$work"
-cp "$here/package.json" "$here/package-lock.json" "$here"/*.mjs "$work/"
+cp "$here/package.json" "$here/package-lock.json" "$here"/*.mjs "$here"/fixtures/*.mjs "$work/"
 if ! cmp -s "$here/package-lock.json" "$work/node_modules/.package-lock.json.installed" 2>/dev/null; then
   (cd "$work" && npm ci --no-audit --no-fund --loglevel=error)
   cp "$here/package-lock.json" "$work/node_modules/.package-lock.json.installed"
