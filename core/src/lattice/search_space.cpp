@@ -59,6 +59,20 @@ std::vector<Swath> computeSwaths(const ControlSet& controls, const VehicleParams
   return swaths;
 }
 
+// The lattice cells (i, j) whose square can hold a goal state: the goal disc's bounding box in
+// lattice steps from the start, clamped to the lattice's index range.
+struct GoalCells {
+  std::int64_t i0, i1, j0, j1;
+};
+
+GoalCells goalCells(double gx, double gy, double tol, double sx, double sy, double spacing) {
+  const std::int64_t limit = std::int64_t{1} << 22;
+  auto lo = [limit](double v) { return std::max(static_cast<std::int64_t>(std::floor(v)), -limit); };
+  auto hi = [limit](double v) { return std::min(static_cast<std::int64_t>(std::ceil(v)), limit); };
+  return {lo((gx - tol - sx) / spacing), hi((gx + tol - sx) / spacing), lo((gy - tol - sy) / spacing),
+          hi((gy + tol - sy) / spacing)};
+}
+
 }  // namespace
 
 std::optional<std::size_t> SearchSpaceState::cellOf(const LatticeState& s) const {
@@ -204,16 +218,10 @@ bool SearchSpace::isGoal(const LatticeState& s) const {
 
 std::vector<LatticeState> SearchSpace::goalStates() const {
   const Impl& m = *impl_;
-  const double sp = m.lattice.spacing;
-  const double tol = m.goal.positionTolerance;
-  const auto i0 = static_cast<std::int64_t>(std::floor((m.goal.x - tol - m.start.x) / sp));
-  const auto i1 = static_cast<std::int64_t>(std::ceil((m.goal.x + tol - m.start.x) / sp));
-  const auto j0 = static_cast<std::int64_t>(std::floor((m.goal.y - tol - m.start.y) / sp));
-  const auto j1 = static_cast<std::int64_t>(std::ceil((m.goal.y + tol - m.start.y) / sp));
-  const std::int64_t limit = std::int64_t{1} << 22;
+  const GoalCells g = goalCells(m.goal.x, m.goal.y, m.goal.positionTolerance, m.start.x, m.start.y, m.lattice.spacing);
   std::vector<LatticeState> out;
-  for (std::int64_t j = std::max(j0, -limit); j <= std::min(j1, limit); ++j) {
-    for (std::int64_t i = std::max(i0, -limit); i <= std::min(i1, limit); ++i) {
+  for (std::int64_t j = g.j0; j <= g.j1; ++j) {
+    for (std::int64_t i = g.i0; i <= g.i1; ++i) {
       for (int h = 0; h < kNumHeadings; ++h) {
         LatticeState s{static_cast<std::int32_t>(i), static_cast<std::int32_t>(j), static_cast<std::uint8_t>(h), 0};
         if (!isGoal(s)) continue;
@@ -229,15 +237,9 @@ std::vector<LatticeState> SearchSpace::goalStates() const {
 
 bool SearchSpace::goalReachableInPrimary() const {
   const Impl& m = *impl_;
-  const double sp = m.lattice.spacing;
-  const double tol = m.goal.positionTolerance;
-  const auto i0 = static_cast<std::int64_t>(std::floor((m.goal.x - tol - m.start.x) / sp));
-  const auto i1 = static_cast<std::int64_t>(std::ceil((m.goal.x + tol - m.start.x) / sp));
-  const auto j0 = static_cast<std::int64_t>(std::floor((m.goal.y - tol - m.start.y) / sp));
-  const auto j1 = static_cast<std::int64_t>(std::ceil((m.goal.y + tol - m.start.y) / sp));
-  const std::int64_t limit = std::int64_t{1} << 22;
-  for (std::int64_t j = std::max(j0, -limit); j <= std::min(j1, limit); ++j) {
-    for (std::int64_t i = std::max(i0, -limit); i <= std::min(i1, limit); ++i) {
+  const GoalCells g = goalCells(m.goal.x, m.goal.y, m.goal.positionTolerance, m.start.x, m.start.y, m.lattice.spacing);
+  for (std::int64_t j = g.j0; j <= g.j1; ++j) {
+    for (std::int64_t i = g.i0; i <= g.i1; ++i) {
       for (int h = 0; h < kNumHeadings; ++h) {
         const LatticeState s{static_cast<std::int32_t>(i), static_cast<std::int32_t>(j),
                              static_cast<std::uint8_t>(h), 0};
