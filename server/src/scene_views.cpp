@@ -31,6 +31,7 @@ Checked<BuiltView> buildView(ServerContext& ctx, LockedSession& locked, std::uin
   auto scene = views.front().builder.update(*state, *options);
   if (!scene) return ApiError{500, "", "cannot build the scene: " + scene.error().message};
   BuiltView out{**scene, 0, 0};
+  out.scene.layout.fillArea = view.fill;
   std::tie(out.width, out.height) = imageSize(view, out.scene, ctx.options.maxImageSide);
   return out;
 }

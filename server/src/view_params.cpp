@@ -53,7 +53,7 @@ std::string ViewRequest::sceneKey() const {
 
 std::string ViewRequest::sizeKey() const {
   return (width ? std::to_string(*width) : std::string("auto")) + "x" +
-         (height ? std::to_string(*height) : std::string("auto"));
+         (height ? std::to_string(*height) : std::string("auto")) + (fill ? "/fill" : "");
 }
 
 ViewRequest readView(QueryReader& q, int maxSide) {
@@ -102,6 +102,10 @@ ViewRequest readView(QueryReader& q, int maxSide) {
   if (auto w = q.integer("width", 1, maxSide)) {
     if (v.width) q.fail(badParameter("width", "give size=WxH or width=W, not both"));
     v.width = static_cast<int>(*w);
+  }
+  if (auto f = q.choice("fit", {"contain", "fill"})) {
+    v.fill = *f == "fill";
+    if (v.fill && !v.height) q.fail(badParameter("fit", "fit=fill needs size=WxH (the area the maps fill)"));
   }
   return v;
 }

@@ -1,5 +1,5 @@
 // What a picture of a step shows, read from the query (the same text forms as the CLI's
-// --panels and --layers, view_spec.hpp): panels, layers, hidden kinds, region, palette and size.
+// --panels and --layers, view_spec.hpp): panels, layers, hidden kinds, region, palette, size and fit.
 // The canonical key of a view names everything that changes its pixels, for caches and ETags.
 #pragma once
 
@@ -13,7 +13,7 @@
 namespace hyposcope::server {
 
 // The parameter names a view reads (for QueryReader's allowed list).
-#define HYPOSCOPE_VIEW_PARAMS "panels", "layers", "hidden", "region", "palette", "size", "width"
+#define HYPOSCOPE_VIEW_PARAMS "panels", "layers", "hidden", "region", "palette", "size", "width", "fit"
 
 struct ViewRequest {
   std::string panels;            // as given; "" = the mode's default
@@ -21,6 +21,7 @@ struct ViewRequest {
   TraceViewOptions options;      // layers, hidden, region, palette (panels once resolved)
   std::optional<int> width;      // size=WxH, or width=W with the height following the panels
   std::optional<int> height;
+  bool fill = false;             // fit=fill: the maps fill their panels (needs size=WxH)
   [[nodiscard]] std::string sceneKey() const;  // everything but the size
   [[nodiscard]] std::string sizeKey() const;
 };

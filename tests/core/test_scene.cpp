@@ -162,6 +162,35 @@ TEST(Scene, LayoutWithoutRegionUsesContentBounds) {
   EXPECT_DOUBLE_EQ(l[0].viewport.height, 100.0);
 }
 
+TEST(Scene, FillAreaGrowsTheRegionToTheMapAreaAboutItsCentre) {
+  Scene s;
+  Panel p;
+  p.layers.push_back({"maps", true, ImageLayer{makeMap(100, 50, 0.1, {-5, 0, 0}), {}, 1}});
+  s.panels.push_back(p);
+  s.layout.marginPx = 0;
+  s.layout.fillArea = true;
+  // A 10 m x 5 m map in a 200 x 200 area: the region grows to 10 x 10 about (0, 2.5).
+  const auto l = layoutPanels(s, 200, 200);
+  EXPECT_DOUBLE_EQ(l[0].region.minX, -5.0);
+  EXPECT_DOUBLE_EQ(l[0].region.maxX, 5.0);
+  EXPECT_DOUBLE_EQ(l[0].region.minY, -2.5);
+  EXPECT_DOUBLE_EQ(l[0].region.maxY, 7.5);
+  EXPECT_DOUBLE_EQ(l[0].transform.scale, 20.0);
+  EXPECT_DOUBLE_EQ(l[0].viewport.y, 0.0);
+  EXPECT_DOUBLE_EQ(l[0].viewport.height, 200.0);
+  // A wide area grows the width instead; the scale is the one that shows the whole map.
+  const auto wide = layoutPanels(s, 400, 100);
+  EXPECT_DOUBLE_EQ(wide[0].region.minX, -10.0);
+  EXPECT_DOUBLE_EQ(wide[0].region.maxX, 10.0);
+  EXPECT_DOUBLE_EQ(wide[0].region.minY, 0.0);
+  EXPECT_DOUBLE_EQ(wide[0].viewport.width, 400.0);
+  EXPECT_DOUBLE_EQ(wide[0].transform.scale, 20.0);
+  // A region already at the area's aspect is kept as it is.
+  const auto again = grownToAspect(wide[0].region, {0, 0, 400, 100});
+  EXPECT_DOUBLE_EQ(again.minX, -10.0);
+  EXPECT_DOUBLE_EQ(again.maxY, 5.0);
+}
+
 TEST(Scene, ImageSizeLimits) {
   EXPECT_TRUE(checkImageSize(1, 1).ok());
   EXPECT_TRUE(checkImageSize(kMaxImageSide, kMaxImageSide).ok());

@@ -126,7 +126,8 @@ TEST_F(ServerSnapshots, BadViewParametersAreNamed) {
       {"step=1&panels=7", "panels"},       {"step=1&region=1,2,3", "region"},
       {"step=1&region=5,5,1,1", "region"}, {"step=1&palette=neon", "palette"},
       {"size=10x10", "step"},              {"step=99999999", "step"},
-      {"step=1&zoom=2", "zoom"},
+      {"step=1&zoom=2", "zoom"},           {"step=1&width=300&fit=fill", "fit"},
+      {"step=1&size=10x10&fit=cover", "fit"},
   };
   for (const auto& [q, param] : cases) {
     auto r = snap(q);
@@ -134,6 +135,40 @@ TEST_F(ServerSnapshots, BadViewParametersAreNamed) {
     EXPECT_EQ(r->status, 400) << q;
     EXPECT_EQ(errorParameter(r), param) << q << " " << r->body;
   }
+}
+
+TEST_F(ServerSnapshots, FitFillMakesTheMapsFillTheirPanelsAtTheAskedSize) {
+  const std::uint64_t last = session_->size() - 1;
+  const std::string base = "/api/v1/traces/" + id_ + "/layout?step=" + std::to_string(last) + "&size=1200x600";
+  const json contain = jsonOf(client_->Get((base + "&panels=0").c_str()));
+  const json fill = jsonOf(client_->Get((base + "&panels=0&fit=fill").c_str()));
+  ASSERT_EQ(contain["panels"].size(), 1u);
+  ASSERT_EQ(fill["panels"].size(), 1u);
+  const json c = contain["panels"][0]["viewport"], f = fill["panels"][0]["viewport"];
+  // The map area is the cell less its margins and title: contain leaves a band on one side.
+  const double areaW = 1200 - 2 * 8, areaH = 600 - 2 * 8 - 18;
+  EXPECT_NEAR(f[2].get<double>(), areaW, 1e-6);
+  EXPECT_NEAR(f[3].get<double>(), areaH, 1e-6);
+  EXPECT_TRUE(c[2].get<double>() < areaW - 1 || c[3].get<double>() < areaH - 1) << contain.dump();
+  // The region shown grew about its centre.
+  const json cr = contain["panels"][0]["region"], fr = fill["panels"][0]["region"];
+  EXPECT_NEAR(cr[0].get<double>() + cr[2].get<double>(), fr[0].get<double>() + fr[2].get<double>(), 1e-6);
+  EXPECT_NEAR(cr[1].get<double>() + cr[3].get<double>(), fr[1].get<double>() + fr[3].get<double>(), 1e-6);
+  EXPECT_LE(fr[0].get<double>(), cr[0].get<double>());
+  EXPECT_LE(fr[1].get<double>(), cr[1].get<double>());
+
+  if (!renderer_) GTEST_SKIP() << "no EGL device here: PNG snapshots cannot be drawn";
+  auto png = snap("step=" + std::to_string(last) + "&size=640x640&fit=fill");
+  ASSERT_TRUE(png);
+  ASSERT_EQ(png->status, 200) << png->body;
+  auto scene = session_->scene(last, {});
+  ASSERT_TRUE(scene.ok());
+  Scene filled = **scene;
+  filled.layout.fillArea = true;
+  auto drawn = renderer_->render(filled, 640, 640);
+  ASSERT_TRUE(drawn.ok());
+  EXPECT_TRUE(decoded(png->body) == *drawn);
+  EXPECT_FALSE(decoded(png->body) == expected(last, {}, 640, 640));
 }
 
 TEST_F(ServerSnapshots, EightConcurrentSnapshotsEachShowTheirStep) {

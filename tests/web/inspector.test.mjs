@@ -78,6 +78,14 @@ test('plan GEGRH, scrub, step back, toggle layers, follow the link', async () =>
   await page.click('.tabs [data-tab="state"]');
   await page.waitForFunction(() => document.getElementById('state-summary').dataset.solution === 'yes', null, { timeout: 20000 });
   await page.screenshot({ path: join(OUT, 'inspector_final.png') });
+  // The picture fills the space above the timeline (up to the 32 px rounding and the padding).
+  const fit = await page.evaluate(() => {
+    const img = document.getElementById('snapshot').getBoundingClientRect();
+    const view = document.getElementById('view').getBoundingClientRect();
+    const timeline = document.getElementById('timeline').getBoundingClientRect();
+    return { w: img.width, h: img.height, spaceW: view.width, spaceH: timeline.top - view.top };
+  });
+  assert.ok(fit.w > fit.spaceW - 56 && fit.h > fit.spaceH - 56, `the picture fills its space: ${JSON.stringify(fit)}`);
   await page.click('.tabs [data-tab="layers"]');
 
   // Step back with the key.
@@ -222,7 +230,11 @@ test('the wheel zooms around the pointer, a drag pans, and the link keeps the re
   // The link reproduces the zoomed and panned view.
   const again = await openPage(await page.inputValue('#share-link'));
   await waitShown(again, last);
-  assert.equal(await pixelHash(again), await pixelHash(page));
+  const chrome = (p) => p.evaluate(() => ['top', 'view', 'timeline'].map((id) => {
+    const r = document.getElementById(id).getBoundingClientRect();
+    return `${id} ${r.width}x${r.height}`;
+  }).join(', '));
+  assert.equal(await pixelHash(again), await pixelHash(page), `${await chrome(page)} / ${await chrome(again)}`);
   await again.close();
   await page.close();
   assert.deepEqual(pageErrors, []);

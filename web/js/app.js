@@ -25,6 +25,7 @@ export const app = {
   finalRegion: '',     // the whole search's region, once the trace has ended
   selected: null,      // {node, context} picked in the picture
   width: 1024,
+  height: 768,
 };
 
 let snapshot, mapView, sidebar, timeline, pollTimer = null, openToken = 0;
@@ -41,7 +42,7 @@ function fail(e) { status(e.message || String(e), true); }
 
 export function viewParams(extra = {}) {
   const v = app.view;
-  return { width: app.width, panels: v.panels, hidden: v.hidden.join(','), layers: v.layers.join(','),
+  return { ...sizeParams(), panels: v.panels, hidden: v.hidden.join(','), layers: v.layers.join(','),
            region: v.region || app.finalRegion, palette: v.palette === 'paper' ? '' : v.palette, ...extra };
 }
 
@@ -49,11 +50,23 @@ export function snapshotUrl(step, format = 'png', extra = {}) {
   return `/api/v1/traces/${enc(app.view.trace)}/snapshot.${format}${query({ step, ...viewParams(extra) })}`;
 }
 
-function measureWidth() {
+// The picture fills the view above the timeline: asked for at that size with fit=fill, the server
+// widens the region to the area's shape instead of centring the maps in it.
+export function sizeParams() {
+  return { size: `${app.width}x${app.height}`, fit: 'fill' };
+}
+
+function measureSize() {
   const wrap = $('snapshot-wrap');
-  const css = Math.max(320, wrap.clientWidth - 16);
-  // Rounded to 64 px so that small resizes keep hitting the cache.
-  app.width = Math.min(app.meta ? app.meta.limits.maxImageSide : 2048, Math.max(256, Math.floor(css / 64) * 64));
+  const view = $('view');
+  const pad = 16;  // the wrap's padding, 0.5rem each side
+  const cssW = Math.max(320, wrap.clientWidth - pad);
+  const cssH = Math.max(192, view.clientHeight - $('timeline').offsetHeight - pad);
+  // Rounded to 32 px so that small resizes keep hitting the cache.
+  const cap = app.meta ? app.meta.limits.maxImageSide : 2048;
+  app.width = Math.min(cap, Math.max(256, Math.floor(cssW / 32) * 32));
+  app.height = Math.min(cap, Math.max(160, Math.floor(cssH / 32) * 32));
+  wrap.style.height = `${app.height + pad}px`;
 }
 
 // ---- showing a step
@@ -244,7 +257,8 @@ function syncPlanForm(info) {
 async function init() {
   snapshot = new SnapshotView($('snapshot'));
   timeline = new Timeline(app, { setStep, refresh, status, openTrace });
-  sidebar = new Sidebar(app, { setStep, setView, refresh, status, snapshot, wasDrag: () => mapView.consumeDrag() });
+  sidebar = new Sidebar(app, { setStep, setView, refresh, status, snapshot, sizeParams,
+                                 wasDrag: () => mapView.consumeDrag() });
   mapView = new MapView($('snapshot'), { snapshot, view: () => ({ trace: app.view.trace, step: app.view.step, params: viewParams() }),
                                          setRegion });
   fillHelp($('help-keys'));
@@ -255,7 +269,7 @@ async function init() {
     fail(e);
     return;
   }
-  measureWidth();
+  measureSize();
   const url = readUrlState();
   Object.assign(app.view, Object.fromEntries(Object.entries(url).filter(([, v]) => v !== undefined)));
   if (!app.view.dataset && app.datasets.length) app.view.dataset = app.datasets[0].id;
@@ -294,7 +308,16 @@ async function init() {
     $('share-link').select();
     try { await navigator.clipboard.writeText(link); status('link copied'); } catch { status('link selected: copy it with Ctrl+C'); }
   });
-  window.addEventListener('resize', () => { const w = app.width; measureWidth(); if (w !== app.width) refresh(); });
+  // The space left by the header and the timeline sizes the picture; both change height as their
+  // rows wrap and their lists fill in (the trace list arrives after the first measure).
+  const remeasure = () => {
+    const before = sizeParams().size;
+    measureSize();
+    if (before !== sizeParams().size) refresh();
+  };
+  const observer = new ResizeObserver(remeasure);
+  observer.observe($('view'));
+  observer.observe($('timeline'));
   installKeys((action) => timeline.run(action));
 
   await refreshTraceList().catch(fail);

@@ -203,7 +203,7 @@ export class Sidebar {
     const { view, events } = this.app;
     if (!view.trace || events === 0) return;
     const { px, py } = this.hooks.snapshot.imagePoint(event);
-    const params = { step: view.step, px: px.toFixed(1), py: py.toFixed(1), width: this.app.width, panels: view.panels,
+    const params = { step: view.step, px: px.toFixed(1), py: py.toFixed(1), ...this.hooks.sizeParams(), panels: view.panels,
                      hidden: view.hidden.join(','), layers: view.layers.join(','), region: view.region || this.app.finalRegion };
     try {
       const r = await api.pick(view.trace, params);

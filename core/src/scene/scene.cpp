@@ -282,6 +282,16 @@ ViewTransform fitRegion(const Bounds2& region, const PixelRect& viewport) {
   return {s, left - region.minX * s, top + region.maxY * s};
 }
 
+Bounds2 grownToAspect(const Bounds2& region, const PixelRect& viewport) {
+  if (!(viewport.width > 0.0 && viewport.height > 0.0)) return region;
+  const double aspect = viewport.width / viewport.height;
+  const double cx = (region.minX + region.maxX) / 2.0, cy = (region.minY + region.maxY) / 2.0;
+  double w = region.maxX - region.minX, h = region.maxY - region.minY;
+  if (w < h * aspect) w = h * aspect;
+  else h = w / aspect;
+  return {cx - w / 2.0, cy - h / 2.0, cx + w / 2.0, cy + h / 2.0};
+}
+
 namespace {
 Bounds2 panelRegion(const Panel& panel) {
   Bounds2 r = panel.region ? *panel.region : worldBounds(panel).value_or(Bounds2{0.0, 0.0, 1.0, 1.0});
@@ -321,6 +331,7 @@ std::vector<PanelLayout> layoutPanels(const Scene& scene, int width, int height)
     const PixelRect area{l.cell.x + m, l.cell.y + m + titleH, std::max(1.0, cellW - 2 * m),
                          std::max(1.0, cellH - 2 * m - titleH)};
     l.region = panelRegion(panel);
+    if (scene.layout.fillArea) l.region = grownToAspect(l.region, area);
     l.transform = fitRegion(l.region, area);
     const auto tl = l.transform.toPixel(l.region.minX, l.region.maxY);
     const auto br = l.transform.toPixel(l.region.maxX, l.region.minY);

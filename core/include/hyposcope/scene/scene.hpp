@@ -269,6 +269,9 @@ struct LayoutOptions {
   int titlePx = 18;     // height of the title strip above a panel with a title
   int columns = 0;      // panels per row; 0 = all panels in one row
   float textPx = 12.0f; // titles, legend and scale-bar labels
+  // Grow each panel's region about its centre to its map area's aspect, so the map fills the area
+  // (an interactive view of a fixed size) instead of being centred in it (a figure).
+  bool fillArea = false;
 };
 
 struct Scene {
@@ -305,6 +308,8 @@ struct ViewTransform {
 
 // The largest uniform fit of region into viewport, centred.
 [[nodiscard]] ViewTransform fitRegion(const Bounds2& region, const PixelRect& viewport);
+// region grown about its centre (never shrunk) to the aspect width / height of viewport.
+[[nodiscard]] Bounds2 grownToAspect(const Bounds2& region, const PixelRect& viewport);
 
 struct PanelLayout {
   PixelRect cell;      // the panel's share of the image
