@@ -100,7 +100,9 @@ void Backend::frame(double waitSeconds, const std::function<void()>& build, cons
   glfwGetFramebufferSize(impl_->window, &w, &h);
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
   glViewport(0, 0, w, h);
-  glClearColor(0.09f, 0.09f, 0.10f, 1.0f);
+  // The windows' own background: the map window draws none (window_map.cpp).
+  const ImVec4 bg = ImGui::GetStyle().Colors[ImGuiCol_WindowBg];
+  glClearColor(bg.x, bg.y, bg.z, 1.0f);
   glClear(GL_COLOR_BUFFER_BIT);
   ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
   if (afterRender) afterRender();

@@ -4,6 +4,7 @@
 #define GL_GLEXT_PROTOTYPES 1
 #endif
 #include <GL/glcorearb.h>
+#include <imgui.h>
 
 #include <cstring>
 #include <vector>
@@ -17,6 +18,37 @@ void MapCanvas::release() {
   if (texture_ != 0) glDeleteTextures(1, &texture_);
   framebuffer_ = texture_ = 0;
   width_ = height_ = 0;
+}
+
+void MapCanvas::show(float width, float height) {
+  const ImVec2 at = ImGui::GetCursorScreenPos();
+  ImGui::Dummy(ImVec2(width, height));
+  if (framebuffer_ == 0) return;
+  const ImGuiIO& io = ImGui::GetIO();
+  const float sx = io.DisplayFramebufferScale.x, sy = io.DisplayFramebufferScale.y;
+  const int fbHeight = static_cast<int>(io.DisplaySize.y * sy);
+  blit_ = Blit{framebuffer_, width_, height_,
+               static_cast<int>(at.x * sx), fbHeight - static_cast<int>((at.y + height) * sy),
+               static_cast<int>((at.x + width) * sx), fbHeight - static_cast<int>(at.y * sy), sx, sy, fbHeight};
+  ImDrawList* list = ImGui::GetWindowDrawList();
+  list->AddCallback(&MapCanvas::blitCallback, &blit_);
+  list->AddCallback(ImDrawCallback_ResetRenderState, nullptr);
+}
+
+void MapCanvas::blitCallback(const ImDrawList* /*list*/, const ImDrawCmd* cmd) {
+  const auto& b = *static_cast<const Blit*>(cmd->UserCallbackData);
+  GLint readBefore = 0;
+  glGetIntegerv(GL_READ_FRAMEBUFFER_BINDING, &readBefore);
+  // Clipped like the window's other content (another window on top is drawn after this).
+  const ImVec4 c = cmd->ClipRect;
+  glEnable(GL_SCISSOR_TEST);
+  glScissor(static_cast<GLint>(c.x * b.scaleX), static_cast<GLint>(b.framebufferHeight - c.w * b.scaleY),
+            static_cast<GLsizei>((c.z - c.x) * b.scaleX), static_cast<GLsizei>((c.w - c.y) * b.scaleY));
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, b.framebuffer);
+  const bool same = b.srcWidth == b.x1 - b.x0 && b.srcHeight == b.y1 - b.y0;
+  glBlitFramebuffer(0, 0, b.srcWidth, b.srcHeight, b.x0, b.y0, b.x1, b.y1, GL_COLOR_BUFFER_BIT,
+                    same ? GL_NEAREST : GL_LINEAR);
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, static_cast<GLuint>(readBefore));
 }
 
 Result<void> MapCanvas::draw(render::Renderer& renderer, const Scene& scene, int width, int height) {

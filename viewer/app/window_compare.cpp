@@ -116,8 +116,7 @@ void drawCompareWindow(ViewerApp& app) {
   const ImVec2 avail = ImGui::GetContentRegionAvail();
   const int w = std::max(16, static_cast<int>(avail.x)), h = std::max(16, static_cast<int>(avail.y));
   if (app.compare.canvas.draw(app.renderer, app.compare.scene, w, h)) {
-    ImGui::Image(reinterpret_cast<ImTextureID>(static_cast<std::uintptr_t>(app.compare.canvas.texture())),
-                 ImVec2(static_cast<float>(w), static_cast<float>(h)), ImVec2(0, 1), ImVec2(1, 0));
+    app.compare.canvas.show(static_cast<float>(w), static_cast<float>(h));
   }
   ImGui::End();
 }

@@ -181,7 +181,11 @@ void drawCellPopup(ViewerDocument& doc) {
 void drawMapWindow(ViewerApp& app, const WindowRect* tile) {
   placeWindow(tile);
   ViewerDocument& doc = app.doc;
-  if (!ImGui::Begin("Map", &doc.state.windows.map, ImGuiWindowFlags_NoScrollbar | ImGuiWindowFlags_NoScrollWithMouse)) {
+  // No background: the canvas covers nearly all of it, and on llvmpipe every blended pixel counts;
+  // the frame is cleared to the windows' background colour.
+  constexpr ImGuiWindowFlags kFlags =
+      ImGuiWindowFlags_NoScrollbar | ImGuiWindowFlags_NoScrollWithMouse | ImGuiWindowFlags_NoBackground;
+  if (!ImGui::Begin("Map", &doc.state.windows.map, kFlags)) {
     ImGui::End();
     return;
   }
@@ -243,8 +247,7 @@ void drawMapWindow(ViewerApp& app, const WindowRect* tile) {
   const ImVec2 origin = ImGui::GetCursorScreenPos();
   m.originX = origin.x;
   m.originY = origin.y;
-  ImGui::Image(reinterpret_cast<ImTextureID>(static_cast<std::uintptr_t>(m.canvas.texture())),
-               ImVec2(static_cast<float>(w), static_cast<float>(h)), ImVec2(0, 1), ImVec2(1, 0));
+  m.canvas.show(static_cast<float>(w), static_cast<float>(h));
   if (ImGui::IsItemHovered()) {
     handleMouse(app, origin);
   } else {
