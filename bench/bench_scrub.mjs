@@ -46,7 +46,7 @@ try {
   const width = await page.evaluate(() => document.getElementById('snapshot').naturalWidth);
   const height = await page.evaluate(() => document.getElementById('snapshot').naturalHeight);
   const last = await page.$eval('#scrubber', (e) => Number(e.max));
-  console.log(`  page picture ${width}x${height} (the width of its panel), trace of ${last + 1} events`);
+  console.log(`  page picture ${width}x${height} (the space above the timeline), trace of ${last + 1} events`);
 
   const fresh = [];
   const steps = [];
