@@ -17,5 +17,6 @@ int runFigure(const Argv& args);  // figure PROBLEM --modes ... -o OUT
 int runBench(const Argv& args);  // bench DATASET, bench merge DIR...
 int runView(const Argv& args);   // view [TRACE | PROBLEM]: runs hyposcope-viewer
 int runServe(const Argv& args);  // serve [--port N]: runs hyposcope-server
+int runDrive(const Argv& args);  // drive SCENARIO: a closed-loop drive
 
 }  // namespace hyposcope::cli

@@ -23,6 +23,7 @@ struct Command {
 const Command kCommands[] = {
     {"plan", "plan one problem in a search mode and print the result", hyposcope::cli::runPlan},
     {"bench", "benchmark a dataset in every mode: the paper's table, CSV, JSON, box plots", hyposcope::cli::runBench},
+    {"drive", "drive a simulated vehicle, replanning every cycle; plan-consistency metrics", hyposcope::cli::runDrive},
     {"gen", "generate datasets of inconsistent map histories (gen demo)", hyposcope::cli::runGen},
     {"version", "print the version and git revision", runVersion},
     {"map", "inspect map files (map info FILE)", hyposcope::cli::runMap},

@@ -1,0 +1,118 @@
+// Closed-loop drives: the scripted flicker between two corridors (SH switches sides and the
+// detector counts it), and every driven path collision-free in the ground truth unless the drive
+// reports the collision.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "hyposcope/drive/drive.hpp"
+
+namespace hyposcope {
+namespace {
+
+constexpr double kRes = 0.25;
+
+void fillBox(CostMap& m, double x0, double y0, double x1, double y1, std::uint8_t cost) {
+  for (int y = 0; y < m.height(); ++y) {
+    for (int x = 0; x < m.width(); ++x) {
+      const auto c = m.cellCenter(x, y);
+      if (c[0] >= x0 && c[0] <= x1 && c[1] >= y0 && c[1] <= y1) m.mutableData()[y * m.width() + x] = cost;
+    }
+  }
+}
+
+// 40 x 30 m: outer walls, a central block from x 16 to 24 between a north and a south corridor.
+CostMap corridors() {
+  CostMap m = CostMap::create(static_cast<int>(40 / kRes), static_cast<int>(30 / kRes), kRes, {0, 0, 0}).value();
+  fillBox(m, 0, 0, 40, 3, kLethalCost);
+  fillBox(m, 0, 27, 40, 30, kLethalCost);
+  fillBox(m, 16, 11, 24, 19, kLethalCost);
+  return m;
+}
+
+// The truth, with a phantom wall across one corridor that alternates every cycle: the south one
+// on even cycles, the north one on odd cycles (a rock lethal in one frame, free in the next).
+DriveWorld flickerWorld() {
+  DriveWorld w;
+  w.truth = corridors();
+  w.perceive = [truth = w.truth](const Pose2&, int cycle) {
+    CostMap m = truth;
+    if (cycle % 2 == 0) fillBox(m, 19, 3, 21, 11, kLethalCost);
+    else fillBox(m, 19, 19, 21, 27, kLethalCost);
+    return m;
+  };
+  w.start = {4.0, 15.0, 0.0, 1.0};
+  w.goal.x = 36.0;
+  w.goal.y = 15.0;
+  w.goal.positionTolerance = 2.0;
+  w.planner.timeLimit = 0.0;
+  return w;
+}
+
+void expectDrivenPathHonest(const DriveWorld& w, const DriveResult& r) {
+  ASSERT_FALSE(r.executed.empty());
+  for (std::size_t i = 0; i < r.executed.size(); ++i) {
+    const auto& p = r.executed[i];
+    const bool hit = footprintCollides(w.truth, w.vehicle, p.x, p.y, p.heading);
+    if (r.outcome == DriveOutcome::Collision && i + 1 == r.executed.size()) {
+      EXPECT_TRUE(hit) << "the reported collision is at the path's last pose";
+    } else {
+      EXPECT_FALSE(hit) << "pose " << i << " at (" << p.x << ", " << p.y << ") hits the truth unreported";
+    }
+  }
+}
+
+TEST(Drive, ShSwitchesSidesAroundAFlickeringObstacleAndTheDetectorCountsIt) {
+  const DriveWorld w = flickerWorld();
+  DriveConfig c;
+  c.mode = Mode::SH;
+  c.hypotheses = 1;
+  c.timeCap = 60.0;
+  const DriveResult r = runDrive(w, c);
+  ASSERT_GE(r.cycles.size(), 3u);
+  // The first two plans take opposite corridors: the central block lies between them.
+  ASSERT_TRUE(r.cycles[1].compared);
+  EXPECT_GE(r.cycles[1].vsPrevious.sideSwitches, 1);
+  EXPECT_GE(r.sideSwitches, 1);
+  EXPECT_GT(r.maxDeviation, 4.0);
+  expectDrivenPathHonest(w, r);
+}
+
+TEST(Drive, EveryModeDrivesHonestlyAndReportsItsOutcome) {
+  const DriveWorld w = flickerWorld();
+  for (Mode m : {Mode::SH, Mode::VEH, Mode::GEGRH}) {
+    DriveConfig c;
+    c.mode = m;
+    c.hypotheses = 2;
+    c.timeCap = 60.0;
+    const DriveResult r = runDrive(w, c);
+    SCOPED_TRACE(std::string(modeName(m)) + ": " + r.message);
+    expectDrivenPathHonest(w, r);
+    EXPECT_EQ(r.collisions, r.outcome == DriveOutcome::Collision ? 1 : 0);
+    EXPECT_LE(r.time, c.timeCap + 1.0 / c.cycleHz);
+    if (r.outcome == DriveOutcome::Reached) {
+      EXPECT_LE(std::hypot(r.executed.back().x - w.goal.x, r.executed.back().y - w.goal.y), w.goal.positionTolerance + 1e-3);
+    }
+    // From the second cycle VEH sees both corridors blocked in the union of its two maps: no plan
+    // (it drives on along its first).
+    if (m == Mode::VEH) {
+      EXPECT_FALSE(hasSolution(r.cycles.at(1).status));
+    }
+  }
+}
+
+TEST(Drive, AStartInsideAnObstacleOfTheTruthIsACollisionAtOnce) {
+  DriveWorld w = flickerWorld();
+  w.perceive = [truth = corridors()](const Pose2&, int) { return truth; };
+  w.truth = corridors();
+  fillBox(w.truth, 5, 14, 7, 16, kLethalCost);  // a rock the maps never show, just ahead
+  DriveConfig c;
+  c.hypotheses = 1;
+  const DriveResult r = runDrive(w, c);
+  EXPECT_EQ(r.outcome, DriveOutcome::Collision) << r.message;
+  EXPECT_EQ(r.collisions, 1);
+  expectDrivenPathHonest(w, r);
+}
+
+}  // namespace
+}  // namespace hyposcope
