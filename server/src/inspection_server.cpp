@@ -138,7 +138,7 @@ Result<std::unique_ptr<InspectionServer>> InspectionServer::create(ServerOptions
   if (auto r = ctx.store->prepare(); !r) return r.error();
   ctx.cache = std::make_unique<SnapshotCache>(options.snapshotCacheBytes);
   ctx.render = std::make_unique<RenderPool>(options.renderWorkers);
-  ctx.plans = std::make_unique<PlanPool>(*ctx.store, options.planWorkers, options.planQueue);
+  ctx.plans = std::make_unique<PlanPool>(*ctx.store, options.planWorkers, options.planQueue, options.planObserver);
   ctx.bench = std::make_unique<BenchJobs>(options.benchDir);
   ctx.render->waitReady();
   impl->configure();

@@ -11,8 +11,9 @@ namespace {
 constexpr auto kRefreshPeriod = std::chrono::milliseconds(25);
 }  // namespace
 
-PlanPool::PlanPool(TraceStore& store, int workers, int queueCapacity)
+PlanPool::PlanPool(TraceStore& store, int workers, int queueCapacity, ObserverFactory observer)
     : store_(store),
+      observer_(std::move(observer)),
       workers_(static_cast<std::size_t>(std::max(1, workers))),
       capacity_(static_cast<std::size_t>(std::max(0, queueCapacity))) {
   for (std::size_t i = 0; i < workers_; ++i) threads_.emplace_back([this] { work(); });
@@ -118,6 +119,7 @@ void PlanPool::runPlan(TraceEntry& entry) {
     SessionPlanOptions options;
     options.traceFile = entry.file;
     options.timeLimit = entry.plan->timeLimit;
+    if (observer_) options.observer = observer_(entry.id);
     auto session = DebugSession::plan(*entry.plan->prepared, options);
     if (!session) {
       entry.phase = PlanPhase::Failed;

@@ -8,6 +8,7 @@
 #include <condition_variable>
 #include <cstddef>
 #include <deque>
+#include <functional>
 #include <memory>
 #include <mutex>
 #include <thread>
@@ -19,7 +20,9 @@ namespace hyposcope::server {
 
 class PlanPool {
  public:
-  PlanPool(TraceStore& store, int workers, int queueCapacity);
+  using ObserverFactory = std::function<std::shared_ptr<TraceSink>(const std::string& traceId)>;
+  // `observer` (may be empty) gives each plan an extra sink (ServerOptions::planObserver).
+  PlanPool(TraceStore& store, int workers, int queueCapacity, ObserverFactory observer = {});
   ~PlanPool();
   PlanPool(const PlanPool&) = delete;
   PlanPool& operator=(const PlanPool&) = delete;
@@ -45,6 +48,7 @@ class PlanPool {
   void runPlan(TraceEntry& entry);
 
   TraceStore& store_;
+  ObserverFactory observer_;
   std::size_t workers_;
   std::size_t capacity_;
   mutable std::mutex mutex_;

@@ -3,11 +3,15 @@
 // once each ending with exactly what planning the same problem in process gives.
 #include <gtest/gtest.h>
 
+#include <atomic>
+#include <condition_variable>
 #include <future>
+#include <mutex>
 
 #include "hyposcope/problem/problem.hpp"
 #include "hyposcope/search/planner.hpp"
 #include "hyposcope/session/debug_session.hpp"
+#include "hyposcope/trace/trace_sink.hpp"
 #include "server/server_fixture.hpp"
 
 namespace hyposcope::testing {
@@ -104,6 +108,39 @@ TEST_F(ServerPlans, OversizeJsonBodyIs413) {
   EXPECT_EQ(errorParameter(r), "body");
 }
 
+// Holds the planning thread at its `at`-th event until released, so the plan cannot end before
+// the test lets it: what the test does meanwhile finds it running, on any machine.
+class PlanGate final : public TraceSink {
+ public:
+  explicit PlanGate(std::uint64_t at) : at_(at) {}
+  void record(const Event&) override {
+    if (++seen_ != at_) return;
+    std::unique_lock lock(mutex_);
+    reached_ = true;
+    changed_.notify_all();
+    changed_.wait(lock, [&] { return open_; });
+  }
+  // False when the plan never got there (a guard against hanging, not a timing check).
+  bool waitReached() {
+    std::unique_lock lock(mutex_);
+    return changed_.wait_for(lock, std::chrono::seconds(120), [&] { return reached_; });
+  }
+  void release() {
+    const std::lock_guard lock(mutex_);
+    open_ = true;
+    changed_.notify_all();
+  }
+  [[nodiscard]] std::uint64_t at() const { return at_; }
+
+ private:
+  const std::uint64_t at_;
+  std::uint64_t seen_ = 0;  // planning thread only
+  std::mutex mutex_;
+  std::condition_variable changed_;
+  bool reached_ = false;
+  bool open_ = false;
+};
+
 class ServerSmallPool : public ServerTest {
  protected:
   ServerSmallPool() {
@@ -114,13 +151,21 @@ class ServerSmallPool : public ServerTest {
     options_.planWorkers = 1;
     options_.planQueue = 1;
     options_.dataDirs.push_back(kField);
+    // The first plan started is held at its 1000th event; later ones run free.
+    options_.planObserver = [this](const std::string&) -> std::shared_ptr<TraceSink> {
+      return gateGiven_.exchange(true) ? nullptr : gate_;
+    };
     start();
   }
+  void TearDown() override {
+    gate_->release();  // a failed test must not leave the plan (and the server's stop) waiting
+    ServerTest::TearDown();
+  }
+  std::shared_ptr<PlanGate> gate_ = std::make_shared<PlanGate>(1000);
+  std::atomic<bool> gateGiven_{false};
 };
 
 TEST_F(ServerSmallPool, BeyondWorkersAndQueueIs429AndCancelStopsAPlan) {
-  // field221-d06_c09 with three maps and epsilon 1 plans for about two seconds here: long enough
-  // for the requests below to arrive while it runs.
   const json slow = {{"dataset", "field221"}, {"problem", "field221-d06_c09"}, {"mode", "gegrh"},
                      {"hypotheses", 3}, {"epsilon", 1.0}, {"timeLimit", 30}};
   auto a = postJson("/api/v1/plans", slow);
@@ -131,8 +176,11 @@ TEST_F(ServerSmallPool, BeyondWorkersAndQueueIs429AndCancelStopsAPlan) {
   EXPECT_EQ(b->status, 202);
   EXPECT_EQ(c->status, 429) << c->body;
   EXPECT_NE(jsonOf(c)["error"]["message"].get<std::string>().find("too many plans"), std::string::npos);
+  // The first plan is mid-search, held there until it has been cancelled.
+  ASSERT_TRUE(gate_->waitReached());
 
   const std::string first = jsonOf(a)["id"], second = jsonOf(b)["id"];
+  EXPECT_EQ(jsonOf(client_->Get(("/api/v1/traces/" + first).c_str()))["phase"], "planning");
   // The second waits in the queue: its state is not there yet.
   auto queued = jsonOf(client_->Get(("/api/v1/traces/" + second).c_str()));
   EXPECT_EQ(queued["phase"], "queued");
@@ -146,6 +194,7 @@ TEST_F(ServerSmallPool, BeyondWorkersAndQueueIs429AndCancelStopsAPlan) {
     ASSERT_TRUE(r);
     EXPECT_EQ(r->status, 200);
   }
+  gate_->release();
   const json one = waitEnded(first);
   EXPECT_EQ(one["phase"], "cancelled");
   EXPECT_EQ(one["finishReason"], "cancelled");
@@ -154,6 +203,7 @@ TEST_F(ServerSmallPool, BeyondWorkersAndQueueIs429AndCancelStopsAPlan) {
   auto file = DebugSession::openFile(options_.tracesDir / (first + ".hpstrace"));
   ASSERT_TRUE(file.ok()) << file.error().message;
   EXPECT_EQ(file->trace().finishReason(), FinishReason::Cancelled);
+  EXPECT_GE(file->size(), gate_->at());  // it was stopped where it was held, not before it started
   // With the pool free again, a plan is accepted.
   auto d = postJson("/api/v1/plans", {{"dataset", "demo"}, {"problem", "demo-d00_c02"}, {"mode", "sh"}});
   ASSERT_TRUE(d);

@@ -22,6 +22,8 @@ struct PlanRun {
   std::atomic<bool> cancel{false};
   LiveTraceBuffer buffer;
   std::unique_ptr<TraceFileSink> file;
+  std::shared_ptr<TraceSink> observer;
+  std::unique_ptr<TeeSink> fileAndObserver;
   std::unique_ptr<TeeSink> tee;
   std::mutex mutex;
   std::optional<SolveResult> result;  // under mutex
@@ -138,7 +140,13 @@ Result<DebugSession> DebugSession::plan(Problem problem, SessionPlanOptions opti
     run->file = std::move(*sink);
     impl->file = options.traceFile;
   }
-  run->tee = std::make_unique<TeeSink>(&run->buffer, run->file.get());
+  TraceSink* stored = run->file.get();
+  if (options.observer) {
+    run->observer = std::move(options.observer);
+    run->fileAndObserver = std::make_unique<TeeSink>(run->file.get(), run->observer.get());
+    stored = run->fileAndObserver.get();
+  }
+  run->tee = std::make_unique<TeeSink>(&run->buffer, stored);
   impl->adopt(Trace::fromEvents(metadata, {}));
   impl->setProblem(problem);
   impl->growing = true;

@@ -26,6 +26,7 @@
 #include "hyposcope/search/planner.hpp"
 #include "hyposcope/trace/replay.hpp"
 #include "hyposcope/trace/trace.hpp"
+#include "hyposcope/trace/trace_sink.hpp"
 
 namespace hyposcope {
 
@@ -38,6 +39,9 @@ struct SessionFileOptions {
 struct SessionPlanOptions {
   std::optional<std::filesystem::path> traceFile;  // also write the trace there while planning
   std::optional<double> timeLimit;                 // instead of problem.planner.timeLimit (0: none)
+  // Also gets every event, on the planning thread, after the trace file (tests hold a plan
+  // mid-search with it, so a cancel is sure to find it running).
+  std::shared_ptr<TraceSink> observer;
 };
 
 enum class SessionSource : std::uint8_t { Memory, File, FollowedFile, Plan };

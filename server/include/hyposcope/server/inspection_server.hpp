@@ -9,6 +9,7 @@
 
 #include <cstddef>
 #include <filesystem>
+#include <functional>
 #include <memory>
 #include <ostream>
 #include <span>
@@ -16,6 +17,10 @@
 #include <vector>
 
 #include "hyposcope/base/result.hpp"
+
+namespace hyposcope {
+class TraceSink;
+}
 
 namespace hyposcope::server {
 
@@ -38,6 +43,9 @@ struct ServerOptions {
   std::size_t snapshotCacheBytes = 64u << 20;  // recent snapshots kept in memory
   std::size_t benchMaxProblems = 8;           // a benchmark run on request plans at most this many problems
   std::ostream* log = nullptr;                 // one line per request; null: stderr
+  // Tests only: a sink that also gets each plan's events on its planning thread (one that blocks
+  // holds the plan mid-search). Empty: none.
+  std::function<std::shared_ptr<TraceSink>(const std::string& traceId)> planObserver;
 };
 
 // Parses `hyposcope serve` arguments. `help` is set (and nothing else checked) for --help.
