@@ -58,4 +58,16 @@ struct LockedSession {
 // A step parameter: required, "last" or 0..events-1 (400 naming it otherwise).
 [[nodiscard]] Checked<std::uint64_t> stepOf(QueryReader& q, const DebugSession& session, const char* name = "step");
 
+// The locked session of trace `id`, the step of q's "step" and the state after it.
+struct LockedState {
+  LockedSession locked;
+  std::uint64_t step = 0;
+  TraceState state;
+};
+[[nodiscard]] Checked<LockedState> lockStateAt(ServerContext& ctx, QueryReader& q, const std::string& id);
+
+// The entry of the trace named by the path's first capture, for routes that take no query
+// parameters (400 for any, 404 for an unknown id).
+[[nodiscard]] Checked<std::shared_ptr<TraceEntry>> entryOfPath(const httplib::Request& req, ServerContext& ctx);
+
 }  // namespace hyposcope::server

@@ -44,4 +44,20 @@ Checked<std::uint64_t> stepOf(QueryReader& q, const DebugSession& session, const
   return *k;
 }
 
+Checked<LockedState> lockStateAt(ServerContext& ctx, QueryReader& q, const std::string& id) {
+  auto locked = lockSession(ctx, id);
+  if (!locked) return locked.error();
+  auto step = stepOf(q, *locked->session);
+  if (!step) return step.error();
+  auto state = locked->session->stateAt(*step);
+  if (!state) return ApiError{500, "step", state.error().message};
+  return LockedState{std::move(*locked), *step, std::move(*state)};
+}
+
+Checked<std::shared_ptr<TraceEntry>> entryOfPath(const httplib::Request& req, ServerContext& ctx) {
+  QueryReader q(req, {});
+  if (!q.ok()) return q.error();
+  return ctx.store->find(req.matches[1]);
+}
+
 }  // namespace hyposcope::server

@@ -104,9 +104,7 @@ void registerPlanRoutes(httplib::Server& http, ServerContext& ctx) {
                     {"trace", "/api/v1/traces/" + entry->id}}, 202);
   });
   http.Post(R"(/api/v1/traces/([^/]+)/cancel)", [&ctx](const httplib::Request& req, httplib::Response& res) {
-    QueryReader q(req, {});
-    if (!q.ok()) return replyError(res, q.error());
-    auto entry = ctx.store->find(req.matches[1]);
+    auto entry = entryOfPath(req, ctx);
     if (!entry) return replyError(res, entry.error());
     if (!(*entry)->plan) return replyError(res, {409, "trace", "trace '" + (*entry)->id + "' is not a plan"});
     ctx.plans->cancel(**entry);

@@ -98,14 +98,10 @@ void layoutRoute(const httplib::Request& req, httplib::Response& res, ServerCont
   q.require("step");
   const ViewRequest view = readView(q, ctx.options.maxImageSide);
   if (!q.ok()) return replyError(res, q.error());
-  auto locked = lockSession(ctx, req.matches[1]);
-  if (!locked) return replyError(res, locked.error());
-  auto step = stepOf(q, *locked->session);
-  if (!step) return replyError(res, step.error());
-  auto built = buildView(ctx, *locked, *step, view);
-  if (!built) return replyError(res, built.error());
-  json j = layoutJson(*built);
-  j["step"] = *step;
+  auto lv = lockAndBuildView(ctx, q, req.matches[1], view);
+  if (!lv) return replyError(res, lv.error());
+  json j = layoutJson(lv->built);
+  j["step"] = lv->step;
   replyJson(res, j);
 }
 

@@ -45,17 +45,14 @@ void stateRoute(const httplib::Request& req, httplib::Response& res, ServerConte
   options.openLimit = q.unsignedInt("open", 10000).value_or(50);
   options.allNodes = q.flag("allNodes").value_or(false);
   if (!q.ok()) return replyError(res, q.error());
-  auto locked = lockSession(ctx, req.matches[1]);
-  if (!locked) return replyError(res, locked.error());
-  auto step = stepOf(q, *locked->session);
-  if (!step) return replyError(res, step.error());
-  auto state = locked->session->stateAt(*step);
-  if (!state) return replyError(res, {500, "step", state.error().message});
-  json j = stateToJson(*state, options);
-  j["hypothesisPaths"] = hypothesisPathsJson(*state, locked->session->sceneSource().get());
-  j["eventJson"] = eventToJson(state->event());
-  j["events"] = locked->session->size();
-  j["growing"] = locked->session->status().growing;
+  auto at = lockStateAt(ctx, q, req.matches[1]);
+  if (!at) return replyError(res, at.error());
+  const DebugSession& session = *at->locked.session;
+  json j = stateToJson(at->state, options);
+  j["hypothesisPaths"] = hypothesisPathsJson(at->state, session.sceneSource().get());
+  j["eventJson"] = eventToJson(at->state.event());
+  j["events"] = session.size();
+  j["growing"] = session.status().growing;
   replyJson(res, j);
 }
 
@@ -90,19 +87,16 @@ void nodeRoute(const httplib::Request& req, httplib::Response& res, ServerContex
   if (!q.ok()) return replyError(res, q.error());
   const auto node = parseUnsigned(req.matches[2].str());
   if (!node || *node > UINT32_MAX) return replyError(res, notFound("node", "no node '" + req.matches[2].str() + "'"));
-  auto locked = lockSession(ctx, req.matches[1]);
-  if (!locked) return replyError(res, locked.error());
-  auto step = stepOf(q, *locked->session);
-  if (!step) return replyError(res, step.error());
-  auto state = locked->session->stateAt(*step);
-  if (!state) return replyError(res, {500, "step", state.error().message});
+  auto at = lockStateAt(ctx, q, req.matches[1]);
+  if (!at) return replyError(res, at.error());
+  const TraceState& state = at->state;
   const auto c = static_cast<ContextId>(context);
-  if (!state->hasContext(c)) return replyError(res, notFound("context", "context " + std::to_string(c) + " is not active at this step"));
-  if (*node >= state->nodeCount(c)) {
+  if (!state.hasContext(c)) return replyError(res, notFound("context", "context " + std::to_string(c) + " is not active at this step"));
+  if (*node >= state.nodeCount(c)) {
     return replyError(res, notFound("node", "node " + std::to_string(*node) + " does not exist at step " +
-                                                std::to_string(*step) + " (" + std::to_string(state->nodeCount(c)) + " nodes)"));
+                                                std::to_string(at->step) + " (" + std::to_string(state.nodeCount(c)) + " nodes)"));
   }
-  replyJson(res, nodeDetails(*locked->session, *state, static_cast<NodeId>(*node), c));
+  replyJson(res, nodeDetails(*at->locked.session, state, static_cast<NodeId>(*node), c));
 }
 
 void pickRoute(const httplib::Request& req, httplib::Response& res, ServerContext& ctx) {
@@ -116,27 +110,26 @@ void pickRoute(const httplib::Request& req, httplib::Response& res, ServerContex
   const auto context = q.unsignedInt("context", UINT32_MAX).value_or(0);
   const ViewRequest view = readView(q, ctx.options.maxImageSide);
   if (!q.ok()) return replyError(res, q.error());
-  auto locked = lockSession(ctx, req.matches[1]);
-  if (!locked) return replyError(res, locked.error());
-  auto step = stepOf(q, *locked->session);
-  if (!step) return replyError(res, step.error());
-  auto built = buildView(ctx, *locked, *step, view);
-  if (!built) return replyError(res, built.error());
-  const auto layouts = layoutPanels(built->scene, built->width, built->height);
-  json j = {{"step", *step}, {"panel", nullptr}, {"world", nullptr}, {"cell", nullptr}, {"node", nullptr}};
+  auto lv = lockAndBuildView(ctx, q, req.matches[1], view);
+  if (!lv) return replyError(res, lv.error());
+  const BuiltView& built = lv->built;
+  DebugSession* session = lv->locked.session;
+  const std::uint64_t step = lv->step;
+  const auto layouts = layoutPanels(built.scene, built.width, built.height);
+  json j = {{"step", step}, {"panel", nullptr}, {"world", nullptr}, {"cell", nullptr}, {"node", nullptr}};
   for (std::size_t i = 0; i < layouts.size(); ++i) {
     if (!layouts[i].viewport.contains(*px, *py)) continue;
     const Point2 w = layouts[i].transform.toWorld(*px, *py);
     j["panel"] = i;
     j["world"] = {w.x, w.y};
-    if (auto cell = locked->session->cellAt(w)) j["cell"] = {cell->x, cell->y};
+    if (auto cell = session->cellAt(w)) j["cell"] = {cell->x, cell->y};
     PickOptions pick;
     pick.context = static_cast<ContextId>(context);
     // Within 12 pixels of the click, however far that is in metres at this zoom.
     pick.maxDistance = std::max(0.5, 12.0 / std::max(1e-9, layouts[i].transform.scale));
-    if (auto n = locked->session->nodeNear(*step, w, pick)) {
-      auto state = locked->session->stateAt(*step);
-      if (state) j["node"] = nodeDetails(*locked->session, *state, *n, pick.context);
+    if (auto n = session->nodeNear(step, w, pick)) {
+      auto state = session->stateAt(step);
+      if (state) j["node"] = nodeDetails(*session, *state, *n, pick.context);
     }
     break;
   }

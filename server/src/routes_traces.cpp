@@ -57,9 +57,7 @@ void listRoute(const httplib::Request& req, httplib::Response& res, ServerContex
 }
 
 void infoRoute(const httplib::Request& req, httplib::Response& res, ServerContext& ctx) {
-  QueryReader q(req, {});
-  if (!q.ok()) return replyError(res, q.error());
-  auto entry = ctx.store->find(req.matches[1]);
+  auto entry = entryOfPath(req, ctx);
   if (!entry) return replyError(res, entry.error());
   TraceEntry& e = **entry;
   const std::lock_guard lock(e.mutex);
@@ -117,9 +115,7 @@ void uploadRoute(const httplib::Request& req, httplib::Response& res, const http
 }
 
 void fileRoute(const httplib::Request& req, httplib::Response& res, ServerContext& ctx) {
-  QueryReader q(req, {});
-  if (!q.ok()) return replyError(res, q.error());
-  auto entry = ctx.store->find(req.matches[1]);
+  auto entry = entryOfPath(req, ctx);
   if (!entry) return replyError(res, entry.error());
   TraceEntry& e = **entry;
   {

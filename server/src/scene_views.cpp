@@ -35,4 +35,14 @@ Checked<BuiltView> buildView(ServerContext& ctx, LockedSession& locked, std::uin
   return out;
 }
 
+Checked<LockedView> lockAndBuildView(ServerContext& ctx, QueryReader& q, const std::string& id, const ViewRequest& view) {
+  auto locked = lockSession(ctx, id);
+  if (!locked) return locked.error();
+  auto step = stepOf(q, *locked->session);
+  if (!step) return step.error();
+  auto built = buildView(ctx, *locked, *step, view);
+  if (!built) return built.error();
+  return LockedView{std::move(*locked), *step, std::move(*built)};
+}
+
 }  // namespace hyposcope::server

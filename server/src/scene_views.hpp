@@ -21,4 +21,13 @@ struct BuiltView {
 [[nodiscard]] Checked<BuiltView> buildView(ServerContext& ctx, LockedSession& locked, std::uint64_t step,
                                            const ViewRequest& view);
 
+// The locked session of trace `id`, the step of q's "step", and that step built for the view.
+struct LockedView {
+  LockedSession locked;
+  std::uint64_t step = 0;
+  BuiltView built;
+};
+[[nodiscard]] Checked<LockedView> lockAndBuildView(ServerContext& ctx, QueryReader& q, const std::string& id,
+                                                   const ViewRequest& view);
+
 }  // namespace hyposcope::server

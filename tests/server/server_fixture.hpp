@@ -10,6 +10,7 @@
 
 #include <chrono>
 #include <memory>
+#include <optional>
 #include <sstream>
 #include <string>
 #include <thread>
@@ -19,6 +20,7 @@
 
 #include "core/temp_dir_test.hpp"
 #include "hyposcope/server/inspection_server.hpp"
+#include "hyposcope/session/debug_session.hpp"
 
 namespace hyposcope::testing {
 
@@ -143,6 +145,23 @@ class ServerTest : public TempDirTest {
   std::thread thread_;
   std::unique_ptr<httplib::Client> client_;
   int port_ = 0;
+};
+
+// A server with one finished plan (demo-d00_c05 in GEGRH with two maps, id_) and the same trace
+// file opened here (session_), so tests compare what the server answers with what it holds.
+class ServerWithTrace : public ServerTest {
+ protected:
+  void SetUp() override {
+    ServerTest::SetUp();
+    id_ = planAndWait("demo-d00_c05", "gegrh", 2);
+    ASSERT_FALSE(id_.empty());
+    auto s = DebugSession::openFile(options_.tracesDir / (id_ + ".hpstrace"));
+    ASSERT_TRUE(s.ok()) << s.error().message;
+    session_.emplace(std::move(*s));
+  }
+
+  std::string id_;
+  std::optional<DebugSession> session_;
 };
 
 }  // namespace hyposcope::testing

@@ -23,15 +23,11 @@ RgbaImage decoded(const std::string& body) {
   return image.ok() ? *image : RgbaImage{};
 }
 
-class ServerSnapshots : public ServerTest {
+class ServerSnapshots : public ServerWithTrace {
  protected:
   void SetUp() override {
-    ServerTest::SetUp();
-    id_ = planAndWait("demo-d00_c05", "gegrh", 2);
-    ASSERT_FALSE(id_.empty());
-    auto s = DebugSession::openFile(options_.tracesDir / (id_ + ".hpstrace"));
-    ASSERT_TRUE(s.ok());
-    session_.emplace(std::move(*s));
+    ServerWithTrace::SetUp();
+    if (HasFatalFailure()) return;
     auto r = render::OffscreenRenderer::create();
     if (r) renderer_.emplace(std::move(*r));
   }
@@ -47,8 +43,6 @@ class ServerSnapshots : public ServerTest {
     return image.ok() ? *image : RgbaImage{};
   }
 
-  std::string id_;
-  std::optional<DebugSession> session_;
   std::optional<render::OffscreenRenderer> renderer_;
 };
 

@@ -13,22 +13,11 @@ namespace {
 
 using nlohmann::json;
 
-class ServerTraces : public ServerTest {
+class ServerTraces : public ServerWithTrace {
  protected:
-  void SetUp() override {
-    ServerTest::SetUp();
-    id_ = planAndWait("demo-d00_c05", "gegrh", 2);
-    ASSERT_FALSE(id_.empty());
-    auto s = DebugSession::openFile(options_.tracesDir / (id_ + ".hpstrace"));
-    ASSERT_TRUE(s.ok()) << s.error().message;
-    session_.emplace(std::move(*s));
-  }
   json get(const std::string& path) { return jsonOf(client_->Get(path.c_str())); }
   httplib::Result getRaw(const std::string& path) { return client_->Get(path.c_str()); }
   std::string base() const { return "/api/v1/traces/" + id_; }
-
-  std::string id_;
-  std::optional<DebugSession> session_;
 };
 
 TEST_F(ServerTraces, DownloadGivesTheFileAndUploadTakesItBack) {
