@@ -27,8 +27,8 @@ endfunction()
 hyposcope_add_test_dir(core)
 hyposcope_add_test_dir(render hyposcope_render)
 hyposcope_add_test_dir(server hyposcope_server hyposcope_render PkgConfig::HTTPLIB)
-# The signal tests start the real executable.
-foreach(t IN ITEMS server_test_server_signals)
+# The signal and fault tests start the real executable.
+foreach(t IN ITEMS server_test_server_signals server_test_server_faults)
   target_compile_definitions(${t} PRIVATE HYPOSCOPE_SERVER="$<TARGET_FILE:hyposcope-server>")
   add_dependencies(${t} hyposcope-server)
 endforeach()

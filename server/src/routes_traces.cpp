@@ -128,6 +128,9 @@ void fileRoute(const httplib::Request& req, httplib::Response& res, ServerContex
   const auto size = std::filesystem::file_size(e.file, ec);
   if (ec) return replyError(res, {409, "trace", "trace '" + e.id + "' has no file"});
   auto in = std::make_shared<std::ifstream>(e.file, std::ios::binary);
+  if (!*in) return replyError(res, {409, "trace", "trace '" + e.id + "' has no file"});
+  // Once open, a file deleted meanwhile is still read whole; one cut short ends the response
+  // early (the connection closes before its Content-Length, which a client sees as an error).
   res.set_header("Content-Disposition", "attachment; filename=\"" + e.id + kTraceExtension + "\"");
   res.set_content_provider(size, "application/octet-stream",
                            [in](std::size_t offset, std::size_t length, httplib::DataSink& sink) {
@@ -207,7 +210,10 @@ void bookmarkRoute(const httplib::Request& req, httplib::Response& res, ServerCo
                                                      std::to_string(locked->session->size()) + " events"));
   }
   if (auto r = locked->session->setBookmark(b["name"].get<std::string>(), event); !r) {
-    return replyError(res, {500, "", "cannot save the bookmark: " + r.error().message});
+    std::error_code ec;
+    const bool fileGone = !std::filesystem::exists(locked->entry->file, ec);
+    return replyError(res, {fileGone ? 409 : 500, fileGone ? "trace" : "",
+                            "cannot save the bookmark: " + (fileGone ? "the trace's file is gone" : r.error().message)});
   }
   json list = json::array();
   for (const auto& bm : locked->session->bookmarks()) list.push_back({{"name", bm.name}, {"event", bm.eventIndex}});

@@ -206,8 +206,9 @@ Checked<DebugSession*> TraceStore::session(TraceEntry& entry) {
     return ApiError{409, "trace", "trace '" + entry.id + "' has no file" +
                                       (entry.failure.empty() ? std::string() : ": " + entry.failure)};
   }
+  // A file damaged or cut short since it was listed is the trace's state, not the server's fault.
   auto s = DebugSession::openFile(entry.file);
-  if (!s) return ApiError{500, "trace", "cannot open trace '" + entry.id + "': " + s.error().message};
+  if (!s) return ApiError{409, "trace", "cannot open trace '" + entry.id + "': " + s.error().message};
   entry.session.emplace(std::move(*s));
   noteOpened(entry);
   return &*entry.session;

@@ -2,80 +2,16 @@
 // running plan, finishes a request in flight (an upload half sent when the signal arrives),
 // exits 0, and every trace it wrote opens afterwards.
 #include <gtest/gtest.h>
-#include <fcntl.h>
 #include <signal.h>
-#include <sys/wait.h>
-
-#include <regex>
 
 #include "hyposcope/session/debug_session.hpp"
 #include "server/server_fixture.hpp"
+#include "server/server_process.hpp"
 
 namespace hyposcope::testing {
 namespace {
 
 using nlohmann::json;
-
-struct Child {
-  pid_t pid = -1;
-  int out = -1;  // its stdout
-  int port = 0;
-};
-
-// Starts hyposcope-server with args, stderr into `log`, and reads the port it prints.
-Child spawnServer(const std::vector<std::string>& args, const std::filesystem::path& log) {
-  Child c;
-  int pipeFd[2];
-  if (::pipe(pipeFd) != 0) return c;
-  c.pid = ::fork();
-  if (c.pid == 0) {
-    ::dup2(pipeFd[1], 1);
-    const int err = ::open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    ::dup2(err, 2);
-    ::close(pipeFd[0]);
-    std::vector<std::string> argv{HYPOSCOPE_SERVER};
-    argv.insert(argv.end(), args.begin(), args.end());
-    std::vector<char*> raw;
-    for (auto& a : argv) raw.push_back(a.data());
-    raw.push_back(nullptr);
-    ::execv(raw[0], raw.data());
-    ::_exit(127);
-  }
-  ::close(pipeFd[1]);
-  c.out = pipeFd[0];
-  std::string line;
-  char ch = 0;
-  while (::read(c.out, &ch, 1) == 1 && ch != '\n') line += ch;
-  std::smatch m;
-  if (std::regex_search(line, m, std::regex(R"(http://127\.0\.0\.1:(\d+)/)"))) c.port = std::stoi(m[1]);
-  return c;
-}
-
-// The exit code once it exits within `seconds` (-1: killed by a signal, -2: still running).
-int waitExit(pid_t pid, double seconds) {
-  const auto until = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
-  while (std::chrono::steady_clock::now() < until) {
-    int status = 0;
-    if (::waitpid(pid, &status, WNOHANG) == pid) return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    std::this_thread::sleep_for(std::chrono::milliseconds(20));
-  }
-  ::kill(pid, SIGKILL);
-  ::waitpid(pid, nullptr, 0);
-  return -2;
-}
-
-int connectTo(int port) {
-  const int fd = ::socket(AF_INET, SOCK_STREAM, 0);
-  sockaddr_in addr{};
-  addr.sin_family = AF_INET;
-  addr.sin_port = htons(static_cast<std::uint16_t>(port));
-  addr.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
-  if (::connect(fd, reinterpret_cast<sockaddr*>(&addr), sizeof addr) != 0) {
-    ::close(fd);
-    return -1;
-  }
-  return fd;
-}
 
 class ServerSignals : public TempDirTest {
  protected:
