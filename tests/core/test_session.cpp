@@ -127,7 +127,9 @@ TEST(DebugSession, FollowsAFileWhileAnotherThreadWritesIt) {
   const auto path = testing::tempTracePath("followed.hpstrace");
   auto file = TraceFileSink::create(path, traceMetadata(p), TraceWriteOptions{1000, 0, false});
   ASSERT_TRUE(file.ok());
-  auto session = DebugSession::openFile(path, {.follow = true});
+  SessionFileOptions following;
+  following.follow = true;
+  auto session = DebugSession::openFile(path, following);
   ASSERT_TRUE(session.ok()) << session.error().describe();
   std::thread writer([&] {
     for (std::size_t i = 0; i < events.size(); ++i) {
@@ -237,7 +239,9 @@ TEST(DebugSession, PickingEqualsABruteForceSearch) {
 TEST(DebugSession, BookmarksAreKeptInTheTraceFile) {
   Problem p = liveProblem();
   const auto path = testing::tempTracePath("marks.hpstrace");
-  auto planned = DebugSession::plan(p, {.traceFile = path});
+  SessionPlanOptions options;
+  options.traceFile = path;
+  auto planned = DebugSession::plan(p, options);
   ASSERT_TRUE(planned.ok());
   ASSERT_TRUE(planned->wait());
   const auto revision = planned->next(EventKind::GraphRevised, 0);

@@ -147,7 +147,9 @@ TEST_F(DocumentTest, PlansLiveFollowsTheGrowingTraceAndBookmarksPersist) {
   while (d.session()->status().growing) {
     d.session()->wait(std::chrono::milliseconds(20));
     d.tick(0.02);
-    if (d.session()->size() > 0) EXPECT_EQ(d.current(), d.session()->size() - 1);
+    if (d.session()->size() > 0) {
+      EXPECT_EQ(d.current(), d.session()->size() - 1);
+    }
     seenBefore = d.session()->size();
   }
   d.tick(0.0);

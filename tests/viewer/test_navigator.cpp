@@ -35,7 +35,9 @@ TEST_P(NavigatorAllModes, StepOverBackIsThePreviousEventOfTheSameContext) {
     ASSERT_EQ(got, want) << "event " << k;
     insideReroutes += t.at(k).context != 0;
   }
-  if (isMultiHypothesis(GetParam()) && GetParam() != Mode::PEH) EXPECT_GT(insideReroutes, 0u);
+  if (isMultiHypothesis(GetParam()) && GetParam() != Mode::PEH) {
+    EXPECT_GT(insideReroutes, 0u);
+  }
 }
 
 TEST_P(NavigatorAllModes, KindMovesEqualAScan) {

@@ -45,7 +45,9 @@ TEST_P(MarkersAllModes, IncrementalEqualsOneScanAndColumnsEqualBinning) {
       EXPECT_EQ(std::vector<int>(cols.begin(), cols.end()), got) << markerKindName(k) << " width " << width;
     }
   }
-  if (isMultiHypothesis(GetParam())) EXPECT_FALSE(once.events(MarkerKind::GoalEvaluation).empty());
+  if (isMultiHypothesis(GetParam())) {
+    EXPECT_FALSE(once.events(MarkerKind::GoalEvaluation).empty());
+  }
   EXPECT_FALSE(once.events(MarkerKind::Iteration).empty());
 }
 

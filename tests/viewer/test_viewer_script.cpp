@@ -87,7 +87,9 @@ TEST_F(ViewerScript, DrivesTheRealViewerUnderXvfb) {
   {
     Problem p = readProblem(kDemo).value();
     p.planner.mode = Mode::GEGRH;
-    auto s = DebugSession::plan(p, {.traceFile = tracePath});
+    SessionPlanOptions options;
+    options.traceFile = tracePath;
+    auto s = DebugSession::plan(p, options);
     ASSERT_TRUE(s.ok()) << s.error().message;
     s->wait();
   }
