@@ -1,6 +1,7 @@
 // hyposcope drive SCENARIO: a closed-loop drive, replanning every cycle over the map history;
 // every cycle's search recorded, the drive's index and plan-consistency metrics in drive.json.
 #include <cstdio>
+#include <cstdlib>
 #include <fstream>
 #include <iostream>
 #include <memory>
@@ -8,7 +9,10 @@
 
 #include "args.hpp"
 #include "commands.hpp"
+#include "hyposcope/drive/drive_figure.hpp"
 #include "hyposcope/drive/drive_scenario.hpp"
+#include "hyposcope/scene/svg_writer.hpp"
+#include "hyposcope/scene/trace_scene.hpp"
 #include "hyposcope/trace/trace_file.hpp"
 #include "hyposcope/trace/trace_metadata.hpp"
 #include "hyposcope/world/map_io.hpp"
@@ -33,6 +37,10 @@ Options:
   --time-cap S      seconds of driving before the drive stops (default: the scenario's, 300)
   --index I         which seeded drive of the scenario (default 0)
   --out DIR         write maps/, traces/ and drive.json into DIR
+  --figure FILE     an SVG of the successive plans at --figure-cycles over their maps, one
+                    panel for this drive and one for each of --figure-modes driven the same way
+  --figure-cycles L comma-separated cycles, at most three (default 0,1,2)
+  --figure-modes L  further modes to drive for the figure, e.g. gegrh (default none)
   --quiet           no line per cycle
   --help            this text
 )";
@@ -125,6 +133,7 @@ nlohmann::json resultJson(const DriveScenario& s, const DriveConfig& c, int inde
                   {"distance", r.distance},
                   {"collisions", r.collisions},
                   {"side_switches", r.sideSwitches},
+                  {"switched_clusters", r.switchedClusters},
                   {"side_switches_per_100m", r.sideSwitchesPer100m()},
                   {"mean_deviation", r.meanDeviation},
                   {"max_deviation", r.maxDeviation},
@@ -152,6 +161,56 @@ nlohmann::json resultJson(const DriveScenario& s, const DriveConfig& c, int inde
   auto& path = j["executed"] = nlohmann::json::array();
   for (const TrajectoryPose& p : r.executed) path.push_back({p.x, p.y, p.heading, p.speed});
   return j;
+}
+
+std::vector<std::string> splitList(const std::string& text) {
+  std::vector<std::string> out;
+  std::size_t at = 0;
+  while (at <= text.size()) {
+    const std::size_t comma = text.find(',', at);
+    out.push_back(text.substr(at, comma == std::string::npos ? std::string::npos : comma - at));
+    if (comma == std::string::npos) break;
+    at = comma + 1;
+  }
+  return out;
+}
+
+Result<std::vector<int>> figureCycles(const Args& args) {
+  std::vector<int> cycles;
+  for (const std::string& c : splitList(args.get("figure-cycles").value_or("0,1,2"))) {
+    char* end = nullptr;
+    const long v = std::strtol(c.c_str(), &end, 10);
+    if (c.empty() || *end != '\0' || v < 0 || v > 1000000) {
+      return makeError(ErrorKind::Invalid, "--figure-cycles: '" + c + "' is not a cycle number");
+    }
+    cycles.push_back(static_cast<int>(v));
+  }
+  if (cycles.size() > 3) return makeError(ErrorKind::Invalid, "--figure-cycles: at most three cycles");
+  return cycles;
+}
+
+// The figure: this drive, and the same drive in each further mode (config keeps the cycles' maps).
+Result<void> writeFigure(const Args& args, const DriveWorld& world, const DriveConfig& config, const DriveResult& first) {
+  const std::vector<int>& cycles = config.keepMapsAt;
+  std::vector<DriveResult> more;
+  std::vector<Mode> modes;
+  if (auto m = args.get("figure-modes")) {
+    for (const std::string& name : splitList(*m)) {
+      auto mode = parseMode(name);
+      if (!mode) return makeError(ErrorKind::Invalid, "--figure-modes: " + mode.error().message);
+      modes.push_back(*mode);
+    }
+  }
+  for (Mode m : modes) {
+    DriveConfig c = config;
+    c.mode = m;
+    more.push_back(hyposcope::runDrive(world, c));
+  }
+  std::vector<DriveFigureRun> runs{{config.mode, &first}};
+  for (std::size_t i = 0; i < modes.size(); ++i) runs.push_back({modes[i], &more[i]});
+  const Scene scene = driveFigure(runs, cycles);
+  const auto [w, h] = suggestedImageSize(scene, 640);
+  return writeSvgFile(scene, SvgOptions{w, h}, *args.get("figure"));
 }
 
 Result<void> applyOptions(Args& args, DriveConfig& c) {
@@ -187,7 +246,9 @@ Result<void> applyOptions(Args& args, DriveConfig& c) {
 }  // namespace
 
 int runDrive(const Argv& argv) {
-  Args args(argv, {"mode", "hypotheses", "cycle-hz", "expansions", "time-cap", "index", "out"}, {"quiet"});
+  Args args(argv, {"mode", "hypotheses", "cycle-hz", "expansions", "time-cap", "index", "out", "figure", "figure-cycles",
+                   "figure-modes"},
+            {"quiet"});
   if (args.help()) {
     std::cout << kHelp;
     return 0;
@@ -221,6 +282,11 @@ int runDrive(const Argv& argv) {
     }
     recorder = std::make_unique<DriveRecorder>(out, static_cast<std::size_t>(config.hypotheses));
   }
+  if (args.has("figure")) {
+    auto cycles = figureCycles(args);
+    if (!cycles) return usageError("drive", cycles.error().message);
+    config.keepMapsAt = *cycles;
+  }
   ProgressObserver progress(recorder.get(), args.has("quiet"));
   const DriveResult r = hyposcope::runDrive(*world, config, &progress);
   if (recorder) {
@@ -243,6 +309,13 @@ int runDrive(const Argv& argv) {
               r.cycles.size(), r.planningTimeMean, r.planningTimeMax, r.meanDeviation, r.maxDeviation, r.sideSwitches,
               r.sideSwitchesPer100m());
   if (recorder) std::printf("written     %s\n", (out / "drive.json").string().c_str());
+  if (args.has("figure")) {
+    if (auto f = writeFigure(args, *world, config, r); !f) {
+      std::cerr << "hyposcope drive: figure: " << f.error().message << "\n";
+      return 1;
+    }
+    std::printf("figure      %s\n", args.get("figure")->c_str());
+  }
   return r.outcome == DriveOutcome::Reached ? 0 : 3;
 }
 

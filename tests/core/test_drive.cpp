@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "hyposcope/drive/drive.hpp"
+#include "hyposcope/drive/drive_figure.hpp"
 
 namespace hyposcope {
 namespace {
@@ -76,6 +77,36 @@ TEST(Drive, ShSwitchesSidesAroundAFlickeringObstacleAndTheDetectorCountsIt) {
   EXPECT_GE(r.sideSwitches, 1);
   EXPECT_GT(r.maxDeviation, 4.0);
   expectDrivenPathHonest(w, r);
+}
+
+TEST(Drive, TheFigureShowsEachShownCyclesMapPlanAndVehicle) {
+  const DriveWorld w = flickerWorld();
+  DriveConfig c;
+  c.hypotheses = 1;
+  c.timeCap = 10.0;
+  c.keepMapsAt = {0, 1, 2};
+  const DriveResult sh = runDrive(w, c);
+  ASSERT_TRUE(sh.cycles.at(1).newestMap);
+  EXPECT_FALSE(sh.cycles.at(3).newestMap) << "only the asked cycles keep their maps";
+  EXPECT_FALSE(*sh.cycles[0].newestMap == *sh.cycles[1].newestMap) << "the phantom moved between the two";
+  const std::vector<DriveFigureRun> runs{{Mode::SH, &sh}, {Mode::SH, &sh}};
+  const std::vector<int> cycles{0, 1, 2};
+  const Scene f = driveFigure(runs, cycles);
+  ASSERT_EQ(f.panels.size(), 2u);
+  EXPECT_EQ(f.legend.entries.size(), 3u);
+  std::size_t maps = 0, plans = 0, vehicles = 0;
+  for (const Layer& l : f.panels[0].layers) {
+    maps += l.path.rfind("maps/", 0) == 0;
+    plans += l.path.rfind("plans/", 0) == 0;
+    vehicles += l.path.rfind("vehicle/", 0) == 0;
+  }
+  EXPECT_EQ(maps, 3u);
+  EXPECT_EQ(plans, 3u);
+  EXPECT_EQ(vehicles, 3u);
+  const Bounds2 r = *f.panels[0].region;
+  for (int k = 0; k < 3; ++k) {
+    for (const auto& q : sh.cycles[static_cast<std::size_t>(k)].plan) EXPECT_TRUE(r.contains(q.x, q.y));
+  }
 }
 
 TEST(Drive, EveryModeDrivesHonestlyAndReportsItsOutcome) {

@@ -127,7 +127,8 @@ void summarise(DriveResult& r) {
     ++pairs;
     devSum += c.vsPrevious.meanDeviation;
     r.maxDeviation = std::max(r.maxDeviation, c.vsPrevious.maxDeviation);
-    r.sideSwitches += c.vsPrevious.sideSwitches;
+    r.sideSwitches += c.vsPrevious.sideSwitches > 0 ? 1 : 0;
+    r.switchedClusters += c.vsPrevious.sideSwitches;
   }
   r.meanDeviation = pairs > 0 ? devSum / pairs : 0.0;
   r.planningTimeMean = planned > 0 ? timeSum / planned : 0.0;
@@ -218,6 +219,9 @@ DriveResult runDrive(const DriveWorld& world, const DriveConfig& config, DriveOb
     rec.status = solved.status;
     rec.planningTime = solved.stats.planningTime;
     rec.expansions = solved.stats.expansions + solved.stats.rerouteExpansions;
+    if (std::find(config.keepMapsAt.begin(), config.keepMapsAt.end(), cycle) != config.keepMapsAt.end()) {
+      rec.newestMap = std::make_shared<const CostMap>(maps.front());
+    }
     if (hasSolution(solved.status) && solved.trajectory.size() >= 2) {
       rec.plan = solved.trajectory;
       rec.followed = true;

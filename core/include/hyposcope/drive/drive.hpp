@@ -7,6 +7,7 @@
 
 #include <cstdint>
 #include <functional>
+#include <memory>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -40,6 +41,7 @@ struct DriveConfig {
   int stuckCycles = 8;                        // cycles in a row without moving: stuck
   std::uint64_t expansionsPerCycle = 30000;   // per plan (0 = none): the same drive on any machine
   double secondsPerCycle = 0.0;               // wall clock per plan (0 = none)
+  std::vector<int> keepMapsAt;                // cycles whose newest map the record keeps (figures)
 };
 
 enum class DriveOutcome { Reached, Collision, Stuck, TimeCap };
@@ -54,6 +56,7 @@ struct DriveCycleRecord {
   double planningTime = 0.0;     // s, wall clock
   std::uint64_t expansions = 0;  // main search and reroutes
   std::vector<TrajectoryPose> plan;  // the plan's dense poses (empty without a solution)
+  std::shared_ptr<const CostMap> newestMap;  // when DriveConfig::keepMapsAt names this cycle
   bool compared = false;             // vsPrevious holds a comparison with the last plan
   // Against the last plan made, around the obstacles lethal in both cycles' newest maps.
   PlanPairComparison vsPrevious;
@@ -68,7 +71,8 @@ struct DriveResult {
   double distance = 0.0;                 // m driven
   int collisions = 0;                    // 0 or 1: a drive ends at its first collision
   // Plan consistency over consecutive plans (docs/drives.md).
-  int sideSwitches = 0;
+  int sideSwitches = 0;       // pairs of consecutive plans that pass some cluster on different sides
+  int switchedClusters = 0;   // the clusters those pairs passed on different sides, summed
   double meanDeviation = 0.0;  // m, mean over the compared pairs of their mean deviation
   double maxDeviation = 0.0;   // m
   double planningTimeMean = 0.0, planningTimeMax = 0.0;  // s

@@ -29,7 +29,7 @@ struct PlanPairComparison {
   double horizon = 0.0;        // m of the later plan compared (the common part)
   double meanDeviation = 0.0;  // m, mean over the later plan's samples of the distance to the earlier
   double maxDeviation = 0.0;   // m
-  int sideSwitches = 0;        // clusters passed on different sides by the two plans
+  int sideSwitches = 0;        // clusters passed on different sides by the two plans (0: no switch)
 };
 
 // Compares `earlier` (planned at one cycle) with `later` (planned at the next, from a pose on or
