@@ -154,7 +154,8 @@ TEST_F(ProblemIo, WrittenFileNamesEveryDeclaredParameter) {
   std::ifstream is(dir_ / "w.json");
   const json j = json::parse(is);
   for (const auto& s : parameterSpecs()) {
-    EXPECT_TRUE(j.at(std::string(s.group)).contains(std::string(s.name)))
+    // Reverse driving's parameters are written only with lattice.reverse (the next test).
+    EXPECT_EQ(j.at(std::string(s.group)).contains(std::string(s.name)), !s.reverseOnly)
         << s.group << "." << s.name;
   }
   for (const char* k : {"mode", "unknown_policy"}) EXPECT_TRUE(j["planner"].contains(k)) << k;
@@ -164,6 +165,35 @@ TEST_F(ProblemIo, WrittenFileNamesEveryDeclaredParameter) {
     EXPECT_TRUE(j["goal"].contains(k)) << k;
   }
   EXPECT_TRUE(j["goal"]["heading"].is_null());
+}
+
+TEST_F(ProblemIo, ReverseDrivingRoundTripsAndIsWrittenOnlyWhenOn) {
+  json j = minimal();
+  j["vehicle"] = {{"max_reverse_speed", 0.8}};
+  j["lattice"] = {{"reverse", true}, {"reverse_speed_levels", {0.4, 0.8}}, {"direction_change_cost", 3.5},
+                  {"reverse_time_cost", 0.5}};
+  auto p = parse(j);
+  ASSERT_TRUE(p.ok()) << p.error().describe();
+  EXPECT_TRUE(p->lattice.reverse);
+  EXPECT_EQ(p->lattice.reverseSpeedLevels, (std::vector<double>{0.4, 0.8}));
+  EXPECT_DOUBLE_EQ(p->lattice.directionChangeCost, 3.5);
+  EXPECT_DOUBLE_EQ(p->lattice.reverseTimeCost, 0.5);
+  EXPECT_DOUBLE_EQ(p->vehicle.maxReverseSpeed, 0.8);
+  ASSERT_TRUE(writeProblem(*p, dir_ / "r.json").ok());
+  auto back = readProblem(dir_ / "r.json");
+  ASSERT_TRUE(back.ok()) << back.error().describe();
+  EXPECT_EQ(back->lattice, p->lattice);
+  EXPECT_EQ(back->vehicle, p->vehicle);
+  const json written = problemToJson(*p, false);
+  for (const auto& s : parameterSpecs()) {
+    EXPECT_TRUE(written.at(std::string(s.group)).contains(std::string(s.name))) << s.group << "." << s.name;
+  }
+  // Bad values name their field.
+  j["lattice"]["reverse"] = "yes";
+  expectError(j, ErrorKind::Invalid, "lattice.reverse");
+  j["lattice"]["reverse"] = true;
+  j["lattice"]["reverse_speed_levels"] = {1.0, 0.5};
+  expectError(j, ErrorKind::Invalid, "lattice.reverse_speed_levels");
 }
 
 TEST_F(ProblemIo, MapPathsAreRelativeToTheProblemFile) {

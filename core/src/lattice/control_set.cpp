@@ -257,6 +257,26 @@ Result<std::vector<Primitive>> basePrimitives(int base, const VehicleParams& veh
   return out;
 }
 
+// The same path driven backwards: positions as p's, the vehicle facing opposite to p's direction
+// of travel all along. p from heading h + 8 becomes a reverse primitive from heading h.
+Primitive reversed(const Primitive& p) {
+  Primitive q = p;
+  q.reverse = true;
+  q.startHeading = static_cast<std::uint8_t>(wrapHeading(p.startHeading + kNumHeadings / 2));
+  q.endHeading = static_cast<std::uint8_t>(wrapHeading(p.endHeading + kNumHeadings / 2));
+  for (auto& s : q.samples) s.heading = wrapAngle(s.heading + std::numbers::pi);
+  q.samples.front().heading = headingAngle(q.startHeading);
+  q.samples.back().heading = headingAngle(q.endHeading);
+  return q;
+}
+
+// Reverse motion reuses the short straight and the turns; the long straight exists for the
+// forward speed steps, which reverse speeds (at most max_reverse_speed) do not need.
+bool reversible(const Primitive& p) {
+  const auto v = kHeadingVectors[static_cast<std::size_t>(p.startHeading)];
+  return p.startHeading != p.endHeading || (p.dx == v[0] && p.dy == v[1]);
+}
+
 }  // namespace
 
 double headingAngle(int heading) {
@@ -304,6 +324,12 @@ Result<ControlSet> ControlSet::build(const VehicleParams& vehicle, const Lattice
     const int r = h % 4;
     for (const Primitive& p : base[static_cast<std::size_t>(r == 3 ? 1 : r)]) {
       all.push_back(rotateQuarter(r == 3 ? transform(p, 0, 1, 1, 0) : p, quarter));
+    }
+  }
+  if (lattice.reverse) {
+    const std::size_t forward = all.size();
+    for (std::size_t i = 0; i < forward; ++i) {
+      if (reversible(all[i])) all.push_back(reversed(all[i]));
     }
   }
   return fromPrimitives(std::move(all));

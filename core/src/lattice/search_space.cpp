@@ -29,6 +29,28 @@ std::uint8_t nearestLevel(const std::vector<double>& levels, double v) {
   return static_cast<std::uint8_t>(best);
 }
 
+// The speed index table (SearchSpaceState::speedTable): forward levels, then with reverse motion
+// the reverse levels (negative) and the two standstill levels.
+void fillSpeedTable(SearchSpaceState& m) {
+  m.speedTable = m.lattice.speedLevels;
+  m.gears.assign(m.speedTable.size(), Gear::Forward);
+  if (!m.lattice.reverse) return;
+  for (const double v : m.lattice.reverseSpeedLevels) {
+    m.speedTable.push_back(-v);
+    m.gears.push_back(Gear::Reverse);
+  }
+  m.speedTable.insert(m.speedTable.end(), {0.0, 0.0});
+  m.gears.insert(m.gears.end(), {Gear::StoppedForward, Gear::StoppedReverse});
+}
+
+// The start's speed index: the nearest forward level; with reverse motion standstill when 0 is
+// nearer (a vehicle at rest may drive off either way).
+std::uint8_t startSpeedIndex(const SearchSpaceState& m, double v) {
+  const std::uint8_t forward = nearestLevel(m.lattice.speedLevels, v);
+  if (!m.lattice.reverse || std::abs(v) >= std::abs(m.lattice.speedLevels[forward] - v)) return forward;
+  return static_cast<std::uint8_t>(m.speedTable.size() - 2);  // StoppedForward
+}
+
 // Swaths of headings 0..3 are rasterised; the others are their rotations by 90, 180, 270 degrees
 // when the control set has the rotated primitive (always, for ControlSet::build), which saves
 // three quarters of the rasterisation.
@@ -47,7 +69,7 @@ std::vector<Swath> computeSwaths(const ControlSet& controls, const VehicleParams
       const Primitive& q = controls.at(qid);
       std::int32_t dx = q.dx, dy = q.dy;
       for (int i = 0; i < quarters; ++i) dx = -std::exchange(dy, dx);
-      const bool same = dx == p.dx && dy == p.dy && (q.endHeading + 4 * quarters) % kNumHeadings == p.endHeading &&
+      const bool same = q.reverse == p.reverse && dx == p.dx && dy == p.dy && (q.endHeading + 4 * quarters) % kNumHeadings == p.endHeading &&
                         q.samples.size() == p.samples.size() && std::abs(q.length - p.length) < 1e-9;
       if (!same) continue;
       swaths[p.id] = rotateSwath(swaths[qid], quarters);
@@ -119,6 +141,16 @@ Result<SearchSpace> SearchSpace::build(const Problem& problem) {
                                              std::to_string(problem.vehicle.maxSpeed) +
                                              " m/s is below every lattice speed level)");
   }
+  if (problem.lattice.reverse && problem.vehicle.maxReverseSpeed > problem.vehicle.maxSpeed) {
+    return makeError(ErrorKind::Invalid, "search space: vehicle.max_reverse_speed = " +
+                                             std::to_string(problem.vehicle.maxReverseSpeed) +
+                                             " m/s exceeds vehicle.max_speed (the heuristic's top speed)");
+  }
+  if (problem.lattice.reverse && problem.lattice.reverseSpeedLevels.front() > problem.vehicle.maxReverseSpeed + 1e-9) {
+    return makeError(ErrorKind::Invalid, "search space: every lattice.reverse_speed_levels is above "
+                                         "vehicle.max_reverse_speed = " +
+                                             std::to_string(problem.vehicle.maxReverseSpeed) + " m/s");
+  }
   const auto& st = problem.start;
   if (!std::isfinite(st.x) || !std::isfinite(st.y) || !std::isfinite(st.heading) || !std::isfinite(st.speed)) {
     return makeError(ErrorKind::Invalid, "search space: the start has a non-finite value");
@@ -135,7 +167,10 @@ Result<SearchSpace> SearchSpace::build(const Problem& problem) {
   SearchSpace space;
   Impl& m = *space.impl_;
   m.vehicle = problem.vehicle;
+  m.reverseVehicle = problem.vehicle;
+  m.reverseVehicle.maxSpeed = std::min(problem.vehicle.maxSpeed, problem.vehicle.maxReverseSpeed);
   m.lattice = problem.lattice;
+  fillSpeedTable(m);
   m.planner = problem.planner;
   m.goal = problem.goal;
   m.start = problem.start;
@@ -160,12 +195,16 @@ Result<SearchSpace> SearchSpace::build(const Problem& problem) {
     d.maxDx = w.maxDx;
     d.minDy = w.minDy;
     d.maxDy = w.maxDy;
-    d.profile = makeProfileInputs(p, m.vehicle);
+    d.reverse = p.reverse;
+    const VehicleParams& vehicle = m.vehicleFor(p.reverse);
+    d.profile = makeProfileInputs(p, vehicle);
     d.freeTerrain.reserve(levels * levels);
     for (std::size_t a = 0; a < levels; ++a) {
       for (std::size_t b = 0; b < levels; ++b) {
-        d.freeTerrain.push_back(integrateEdge(d.profile, m.vehicle, m.lattice.speedLevels[a],
-                                              m.lattice.speedLevels[b], m.vehicle.maxSpeed));
+        EdgeKinematics k;  // infeasible: a direction this primitive cannot start or end in
+        if (m.compatible(p.reverse, a, b)) k = integrateEdge(d.profile, vehicle, m.speedOf(a), m.speedOf(b), vehicle.maxSpeed);
+        if (k.feasible) k.duration = m.edgeCost(p.reverse, a, k.duration);
+        d.freeTerrain.push_back(k);
       }
     }
     m.primitives.push_back(std::move(d));
@@ -179,8 +218,7 @@ Result<SearchSpace> SearchSpace::build(const Problem& problem) {
     fd.minDy = f.minDy;
     fd.maxDy = f.maxDy;
   }
-  m.startState = LatticeState{0, 0, static_cast<std::uint8_t>(nearestHeading(st.heading)),
-                              nearestLevel(m.lattice.speedLevels, st.speed)};
+  m.startState = LatticeState{0, 0, static_cast<std::uint8_t>(nearestHeading(st.heading)), startSpeedIndex(m, st.speed)};
   return space;
 }
 
@@ -280,6 +318,13 @@ Pose2 SearchSpace::pose(const LatticeState& s) const {
   return {m.start.x + s.x * m.lattice.spacing, m.start.y + s.y * m.lattice.spacing, headingAngle(s.heading)};
 }
 
-double SearchSpace::speed(const LatticeState& s) const { return impl_->lattice.speedLevels.at(s.speed); }
+double SearchSpace::speed(const LatticeState& s) const { return impl_->speedTable.at(s.speed); }
+
+std::size_t SearchSpace::speedLevelCount() const { return impl_->levels(); }
+
+bool SearchSpace::reversing(const LatticeState& s) const {
+  const Gear g = impl_->gears.at(s.speed);
+  return g == Gear::Reverse || g == Gear::StoppedReverse;
+}
 
 }  // namespace hyposcope

@@ -50,7 +50,8 @@ EdgeKinematics kinematicsIn(const SearchSpaceState& m, const PrimitiveData& d, s
                             std::uint8_t maxCost) {
   const EdgeKinematics& free = d.freeTerrain[v0 * m.levels() + v1];
   if (!free.feasible || maxCost == 0) return free;
-  const double cap = terrainSpeedCap(m.vehicle, maxCost);
+  const VehicleParams& vehicle = m.vehicleFor(d.reverse);
+  const double cap = terrainSpeedCap(vehicle, maxCost);
   if (free.maxSpeed <= cap + kSpeedTolerance) return free;
   // The profile under this cap, integrated once per (v0, v1, cost) and kept: in slow or unknown
   // ground every edge needs it, and it was most of the search's time there.
@@ -58,9 +59,8 @@ EdgeKinematics kinematicsIn(const SearchSpaceState& m, const PrimitiveData& d, s
   if (d.capped.empty()) d.capped.assign(levels * levels * kCappedCosts, std::numeric_limits<double>::quiet_NaN());
   double& slot = d.capped[(v0 * levels + v1) * kCappedCosts + std::min<std::size_t>(maxCost, kCappedCosts - 1)];
   if (std::isnan(slot)) {
-    const EdgeKinematics k =
-        integrateEdge(d.profile, m.vehicle, m.lattice.speedLevels[v0], m.lattice.speedLevels[v1], cap);
-    slot = k.feasible ? k.duration : kInfiniteCost;
+    const EdgeKinematics k = integrateEdge(d.profile, vehicle, m.speedOf(v0), m.speedOf(v1), cap);
+    slot = k.feasible ? m.edgeCost(d.reverse, v0, k.duration) : kInfiniteCost;
   }
   EdgeKinematics k;
   k.feasible = std::isfinite(slot);
@@ -127,6 +127,7 @@ void SearchSpace::successorsIn(const LatticeState& s, std::size_t h, std::vector
   const auto levels = static_cast<std::uint8_t>(m.levels());
   for (const std::uint16_t id : m.controls.idsFrom(s.heading)) {
     const PrimitiveData& d = m.primitives[id];
+    if (!m.canStart(d.reverse, s.speed)) continue;  // the other direction (never without reverse motion)
     const SwathCheckIn check = checkSwathIn(m, d, s, h);
     if (!check.usable) continue;
     const Primitive& p = m.controls.at(id);
@@ -147,6 +148,7 @@ void SearchSpace::predecessorsIn(const LatticeState& t, std::size_t h, std::vect
   for (const std::uint16_t id : m.controls.idsInto(t.heading)) {
     const Primitive& p = m.controls.at(id);
     const PrimitiveData& d = m.primitives[id];
+    if (!m.canEnd(d.reverse, t.speed)) continue;  // t was not reached in this primitive's direction
     LatticeState from{t.x - p.dx, t.y - p.dy, p.startHeading, 0};
     const SwathCheckIn check = checkSwathIn(m, d, from, h);  // the swath does not depend on speed
     if (!check.usable) continue;
@@ -241,7 +243,9 @@ void SearchSpace::successors(const LatticeState& s, std::vector<EdgeEval>& out) 
     const PrimitiveData& d = m.primitives[id];
     const SwathCheck check = checkSwath(m, d, s);
     const Primitive& p = m.controls.at(id);
+    if (!m.canStart(d.reverse, s.speed)) continue;  // no reverse edge while moving forward, and vice versa
     for (std::uint8_t v1 = 0; v1 < levels; ++v1) {
+      if (!m.compatible(d.reverse, s.speed, v1)) continue;  // always compatible without reverse motion
       fillEdge(m, p, d, check, s, v1, out.emplace_back());
     }
   }
@@ -270,8 +274,12 @@ void SearchSpace::edgeTrajectory(const LatticeState& from, std::uint16_t primiti
   const SwathCheck check = checkSwath(m, d, from);
   const std::uint8_t cost = ((check.mask >> hypothesis) & 1u) != 0 ? check.maxCost[hypothesis] : 0;
   std::vector<double> speeds;
-  edgeSpeedProfile(d.profile, m.vehicle, m.lattice.speedLevels[from.speed], m.lattice.speedLevels[endSpeed],
-                   cost == 0 ? m.vehicle.maxSpeed : terrainSpeedCap(m.vehicle, cost), speeds);
+  const VehicleParams& vehicle = m.vehicleFor(d.reverse);
+  edgeSpeedProfile(d.profile, vehicle, m.speedOf(from.speed), m.speedOf(endSpeed),
+                   cost == 0 ? vehicle.maxSpeed : terrainSpeedCap(vehicle, cost), speeds);
+  if (d.reverse) {
+    for (double& v : speeds) v = -v;  // the direction travels with the trajectory
+  }
   const Pose2 origin = pose(from);
   out.clear();
   out.reserve(p.samples.size());

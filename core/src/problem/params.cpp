@@ -102,7 +102,13 @@ const std::vector<ParamSpec>& parameterSpecs() {
         {"vehicle", "min_turning_radius", "m", v.minTurningRadius, 0.1, 100.0, "tightest arc of any primitive"},
         {"vehicle", "terrain_speed_floor", "", v.terrainSpeedFloor, 0.01, 1.0,
          "fraction of top speed allowed on the costliest traversable cell (253)"},
+        {"vehicle", "max_reverse_speed", "m/s", v.maxReverseSpeed, 0.01, 50.0,
+         "top speed while reversing (lattice.reverse only), at most max_speed", true},
         {"lattice", "spacing", "m", l.spacing, 0.05, 20.0, "distance between lattice positions"},
+        {"lattice", "direction_change_cost", "s", l.directionChangeCost, 0.0, 1e4,
+         "cost of each change of direction (lattice.reverse only)", true},
+        {"lattice", "reverse_time_cost", "", l.reverseTimeCost, 0.0, 100.0,
+         "extra cost per second spent reversing (lattice.reverse only)", true},
         {"planner", "time_limit", "s", p.timeLimit, 0.0, 3600.0, "wall-clock deadline (0 = no deadline)"},
         {"planner", "initial_epsilon", "", p.initialEpsilon, 1.0, 100.0, "ARA* initial heuristic inflation"},
         {"planner", "epsilon_step", "", p.epsilonStep, 0.01, 99.0, "epsilon decrement after each solution"},
@@ -150,23 +156,38 @@ Result<void> validate(const VehicleParams& v) {
   HYPOSCOPE_CHECK("vehicle", "max_lateral_acceleration", v.maxLateralAcceleration);
   HYPOSCOPE_CHECK("vehicle", "min_turning_radius", v.minTurningRadius);
   HYPOSCOPE_CHECK("vehicle", "terrain_speed_floor", v.terrainSpeedFloor);
+  HYPOSCOPE_CHECK("vehicle", "max_reverse_speed", v.maxReverseSpeed);
   return {};
 }
 
-Result<void> validate(const LatticeParams& l) {
-  HYPOSCOPE_CHECK("lattice", "spacing", l.spacing);
-  if (l.speedLevels.empty() || l.speedLevels.size() > 16) {
-    return makeError(ErrorKind::Invalid, "lattice.speed_levels: expected 1 to 16 speeds");
+namespace {
+
+Result<void> checkSpeedList(const std::vector<double>& levels, const std::string& field, std::size_t maxCount) {
+  if (levels.empty() || levels.size() > maxCount) {
+    return makeError(ErrorKind::Invalid, field + ": expected 1 to " + std::to_string(maxCount) + " speeds");
   }
   double prev = 0.0;
-  for (std::size_t i = 0; i < l.speedLevels.size(); ++i) {
-    const double s = l.speedLevels[i];
+  for (std::size_t i = 0; i < levels.size(); ++i) {
+    const double s = levels[i];
     if (!std::isfinite(s) || s <= prev) {
-      return makeError(ErrorKind::Invalid, "lattice.speed_levels[" + std::to_string(i) +
-                                               "]: expected finite speeds > 0 in increasing order");
+      return makeError(ErrorKind::Invalid,
+                       field + "[" + std::to_string(i) + "]: expected finite speeds > 0 in increasing order");
     }
     prev = s;
   }
+  return {};
+}
+
+}  // namespace
+
+Result<void> validate(const LatticeParams& l) {
+  HYPOSCOPE_CHECK("lattice", "spacing", l.spacing);
+  if (auto r = checkSpeedList(l.speedLevels, "lattice.speed_levels", 16); !r.ok()) return r;
+  if (!l.reverse) return {};
+  // Forward levels, reverse levels and the two standstill levels share one 0..31 speed index.
+  if (auto r = checkSpeedList(l.reverseSpeedLevels, "lattice.reverse_speed_levels", 8); !r.ok()) return r;
+  HYPOSCOPE_CHECK("lattice", "direction_change_cost", l.directionChangeCost);
+  HYPOSCOPE_CHECK("lattice", "reverse_time_cost", l.reverseTimeCost);
   return {};
 }
 

@@ -96,6 +96,7 @@ const std::map<std::string, Setter>& vehicleSetters() {
        [](Problem& p, double v) { p.vehicle.maxLateralAcceleration = v; }},
       {"min_turning_radius", [](Problem& p, double v) { p.vehicle.minTurningRadius = v; }},
       {"terrain_speed_floor", [](Problem& p, double v) { p.vehicle.terrainSpeedFloor = v; }},
+      {"max_reverse_speed", [](Problem& p, double v) { p.vehicle.maxReverseSpeed = v; }},
   };
   return m;
 }
@@ -176,6 +177,21 @@ Result<void> readStartGoal(const json& j, const std::string& source, Problem& p)
   return {};
 }
 
+// A list of speeds (lattice.speed_levels, lattice.reverse_speed_levels); absent keeps `out`.
+Result<void> readSpeedList(const json& lattice, const char* key, const std::string& source, std::vector<double>& out) {
+  const auto s = lattice.find(key);
+  if (s == lattice.end()) return {};
+  const std::string field = std::string("lattice.") + key;
+  if (!s->is_array()) return fieldError(ErrorKind::Invalid, source, field, "expected an array");
+  out.clear();
+  for (std::size_t i = 0; i < s->size(); ++i) {
+    auto d = getNumber((*s)[i], source, field + "[" + std::to_string(i) + "]");
+    if (!d.ok()) return d.error();
+    out.push_back(*d);
+  }
+  return {};
+}
+
 // An option named by a string (planner.goal_reroutes, ...); absent keeps `out`.
 template <typename T, typename Parse>
 Result<void> readNamedOption(const json& planner, const char* key, Parse parse, const std::string& source, T& out) {
@@ -192,21 +208,19 @@ Result<void> readNamedOption(const json& planner, const char* key, Parse parse, 
 Result<void> readLatticeAndPlanner(const json& j, const std::string& source, Problem& p) {
   if (auto r = readGroup(j, "vehicle", vehicleSetters(), {}, source, p); !r.ok()) return r;
   if (auto r = readGroup(j, "lattice",
-                         {{"spacing", [](Problem& q, double v) { q.lattice.spacing = v; }}},
-                         {"speed_levels"}, source, p);
+                         {{"spacing", [](Problem& q, double v) { q.lattice.spacing = v; }},
+                          {"direction_change_cost", [](Problem& q, double v) { q.lattice.directionChangeCost = v; }},
+                          {"reverse_time_cost", [](Problem& q, double v) { q.lattice.reverseTimeCost = v; }}},
+                         {"speed_levels", "reverse", "reverse_speed_levels"}, source, p);
       !r.ok()) {
     return r;
   }
   if (const auto l = j.find("lattice"); l != j.end()) {
-    if (const auto s = l->find("speed_levels"); s != l->end()) {
-      if (!s->is_array())
-        return fieldError(ErrorKind::Invalid, source, "lattice.speed_levels", "expected an array");
-      p.lattice.speedLevels.clear();
-      for (std::size_t i = 0; i < s->size(); ++i) {
-        auto d = getNumber((*s)[i], source, "lattice.speed_levels[" + std::to_string(i) + "]");
-        if (!d.ok()) return d.error();
-        p.lattice.speedLevels.push_back(*d);
-      }
+    if (auto r = readSpeedList(*l, "speed_levels", source, p.lattice.speedLevels); !r.ok()) return r;
+    if (auto r = readSpeedList(*l, "reverse_speed_levels", source, p.lattice.reverseSpeedLevels); !r.ok()) return r;
+    if (const auto rv = l->find("reverse"); rv != l->end()) {
+      if (!rv->is_boolean()) return fieldError(ErrorKind::Invalid, source, "lattice.reverse", "expected true or false");
+      p.lattice.reverse = rv->get<bool>();
     }
   }
   if (auto r = readGroup(j, "planner", plannerSetters(),
@@ -417,6 +431,13 @@ json problemToJson(const Problem& p, bool absoluteMaps) {
                   {"min_turning_radius", v.minTurningRadius},
                   {"terrain_speed_floor", v.terrainSpeedFloor}};
   j["lattice"] = {{"spacing", p.lattice.spacing}, {"speed_levels", p.lattice.speedLevels}};
+  if (p.lattice.reverse) {  // written only when on, so files without reverse driving stay as they were
+    j["vehicle"]["max_reverse_speed"] = v.maxReverseSpeed;
+    j["lattice"]["reverse"] = true;
+    j["lattice"]["reverse_speed_levels"] = p.lattice.reverseSpeedLevels;
+    j["lattice"]["direction_change_cost"] = p.lattice.directionChangeCost;
+    j["lattice"]["reverse_time_cost"] = p.lattice.reverseTimeCost;
+  }
   const PlannerParams& pl = p.planner;
   j["planner"] = {{"mode", std::string(modeName(pl.mode))},
                   {"time_limit", pl.timeLimit},

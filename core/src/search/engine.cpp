@@ -168,6 +168,7 @@ void Engine::expand(NodeId n) {
       drop(EdgeVerdict::InvalidInMode, kNoNode);
       continue;
     }
+    if (n == startNode_) startHasExit_ = true;
     // GEGRH: a path still valid in a hypothesis does not break it again where it was disputed.
     if (avoidsDisputes() && disputesMet(n, e) != 0) {
       drop(EdgeVerdict::InvalidInMode, kNoNode);
@@ -215,6 +216,14 @@ void Engine::expand(NodeId n) {
   }
 }
 
+std::string Engine::boxedInMessage() const {
+  const bool reverse = space_.lattice().reverse;
+  return std::string("the start is boxed in: no ") + (reverse ? "forward or reverse" : "forward") +
+         " motion from the start pose is collision-free and within the speed limits" +
+         (mode_ == Mode::SH ? "" : " in this mode") +
+         (reverse ? "" : " (reverse driving is off: lattice.reverse in the problem file)");
+}
+
 // ARA*'s ImprovePath with the paper's loop body: pop, close, goal test, expand.
 // Returns true when a solution for the current epsilon was accepted.
 bool Engine::improvePath() {
@@ -247,6 +256,7 @@ SolveResult Engine::run() {
   // maps), paid only by runs that reroute in that hypothesis.
   const LatticeState startState = space_.startState();
   const NodeId start = nodeFor(startState);
+  startNode_ = start;
   Node& s = nodes_[start];
   s.g = 0.0;
   s.gh.fill(0.0);
@@ -327,6 +337,7 @@ SolveResult Engine::run() {
     result.status = reason == FinishReason::Exhausted ? SolveStatus::NoPath : SolveStatus::TimeLimitNoSolution;
     result.message = reason == FinishReason::Exhausted ? "the search space was exhausted without reaching the goal"
                                                        : "the deadline passed before any solution was found";
+    if (reason == FinishReason::Exhausted && !startHasExit_) result.message = boxedInMessage();
   }
   result.stats = stats_;
   if (emitter_.on()) {

@@ -10,6 +10,7 @@
 
 #include <chrono>
 #include <memory>
+#include <string>
 #include <unordered_map>
 #include <vector>
 
@@ -49,6 +50,7 @@ class Engine {
   // Mode rules.
   [[nodiscard]] bool multiHypothesis() const { return isMultiHypothesis(mode_); }
   [[nodiscard]] bool edgeAllowed(const EdgeEval& e) const;
+  [[nodiscard]] std::string boxedInMessage() const;
   // Per-hypothesis g of `to` reached from `from` along e (no reroutes): GEH/GEGRH and the base of PEH.
   [[nodiscard]] std::array<double, kMaxHypotheses> plainCosts(const Node& from, const EdgeEval& e) const;
   [[nodiscard]] double meanCost(const std::array<double, kMaxHypotheses>& gh) const;
@@ -116,6 +118,8 @@ class Engine {
   std::unordered_map<std::uint64_t, std::int32_t> segmentCache_;  // (h, from, target) -> segment
   std::unordered_map<std::uint64_t, RerouteResult> goalRerouteCache_;  // (h, from) -> reroute to the goal
   std::vector<std::unique_ptr<BackwardSearch>> backward_;  // per hypothesis, made at its first goal reroute
+  NodeId startNode_ = kNoNode;
+  bool startHasExit_ = false;  // some edge out of the start is allowed in this mode (boxed-in message)
   std::uint32_t lostAtStart_ = 0;  // GEGRH: hypotheses the start cannot reach the goal in (run())
   std::vector<std::vector<std::uint8_t>> disputed_;  // per hypothesis: marked grid cells (empty: none)
   // disputesMet's per-expansion memo: for node disputeCacheNode_, per hypothesis, the last

@@ -87,6 +87,13 @@ nlohmann::json traceMetadata(const Problem& problem) {
           {"mode", modeName(p.mode)}};
   // Where the problem can be found again (DebugSession, `hyposcope render`): its file, and the
   // whole document with absolute map paths for when the file has moved.
+  if (problem.lattice.reverse) {  // recorded only when on: traces without reverse driving are as before
+    meta["vehicle"]["maxReverseSpeed"] = v.maxReverseSpeed;
+    meta["lattice"]["reverse"] = true;
+    meta["lattice"]["reverseSpeedLevels"] = problem.lattice.reverseSpeedLevels;
+    meta["lattice"]["directionChangeCost"] = problem.lattice.directionChangeCost;
+    meta["lattice"]["reverseTimeCost"] = problem.lattice.reverseTimeCost;
+  }
   if (!problem.sourceFile.empty()) meta["problem"]["file"] = problem.sourceFile.string();
   meta["problem"]["document"] = problemToJson(problem, true);
   for (std::size_t i = 0; i < problem.world.size() && i < problem.mapPaths.size(); ++i) {

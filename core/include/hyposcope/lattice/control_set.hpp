@@ -1,4 +1,5 @@
-// The control set: motion primitives from each of the 16 lattice headings. Each primitive is a
+// The control set: motion primitives from each of the 16 lattice headings (forward ones first,
+// then, with lattice.reverse, the reverse ones). Each primitive is a
 // smooth path (arcs and straights) that starts on a lattice position with a lattice heading and
 // ends exactly on another lattice position with a lattice heading. Generated once per
 // (vehicle, lattice) and owned by the planner that built it: no static tables.
@@ -41,6 +42,9 @@ struct Primitive {
   std::int32_t dy = 0;
   double length = 0.0;           // m
   double maxAbsCurvature = 0.0;  // 1/m
+  // Driven backwards: the vehicle keeps facing along `heading` while it moves the other way
+  // (docs/search_space.md, "Reverse motion"). Reverse primitives exist only with lattice.reverse.
+  bool reverse = false;
   std::vector<PrimitiveSample> samples;  // s = 0 .. length, consecutive samples <= 0.1 m apart
 };
 

@@ -32,7 +32,8 @@ struct EdgeEval {
   // in hypothesis h exactly when this bit is set; validityMask alone ignores the speed limits.
   std::uint32_t feasibleMask = 0;
   // Traversal time in seconds in each hypothesis (terrain differs per map); kInfiniteCost where
-  // the edge collides there or its speed change is infeasible there.
+  // the edge collides there or its speed change is infeasible there. With lattice.reverse it is
+  // the edge's search cost: the time plus the reversing and cusp costs (docs/search_space.md).
   std::array<double, kMaxHypotheses> duration{};
   // OutsideMap when the swath leaves the planning grid; Kinodynamic when the speed change is
   // infeasible even on free terrain, or in every collision-free hypothesis; else Kept (the search
@@ -123,9 +124,16 @@ class SearchSpace {
 
   // World pose and speed of a lattice state.
   [[nodiscard]] Pose2 pose(const LatticeState& s) const;
+  // Signed: negative while reversing, 0 at the standstill levels that reverse motion adds.
   [[nodiscard]] double speed(const LatticeState& s) const;
+  // Speed indices: lattice.speedLevels, then with reverse motion the reverse levels and the two
+  // standstill levels (after forward, after reverse motion); docs/search_space.md.
+  [[nodiscard]] std::size_t speedLevelCount() const;
+  // The state was reached in reverse (moving backwards, or stopped after doing so).
+  [[nodiscard]] bool reversing(const LatticeState& s) const;
   // Dense poses along an edge with the speed profile used for its time in hypothesis h (one per
-  // primitive sample; replaces out). Speeds are meaningful only where the edge is feasible in h.
+  // primitive sample; replaces out). Speeds are meaningful only where the edge is feasible in h,
+  // and negative along a reverse primitive (a cusp is where the sign flips, through 0).
   void edgeTrajectory(const LatticeState& from, std::uint16_t primitive, std::uint8_t endSpeed,
                       std::size_t hypothesis, std::vector<TrajectoryPose>& out) const;
 

@@ -22,12 +22,19 @@ struct VehicleParams {
   double maxLateralAcceleration = 2.0;  // m/s^2: v <= sqrt(aLat / |curvature|)
   double minTurningRadius = 2.0;    // m: primitives never curve tighter than this
   double terrainSpeedFloor = 0.25;  // fraction of maxSpeed allowed on the costliest traversable cell
+  double maxReverseSpeed = 1.0;     // m/s while reversing (used only when LatticeParams::reverse)
   bool operator==(const VehicleParams&) const = default;
 };
 
 struct LatticeParams {
   double spacing = 1.0;                                   // m between lattice positions
   std::vector<double> speedLevels{0.5, 1.0, 2.0, 3.0, 4.0};  // m/s, increasing
+  // Reverse driving (docs/search_space.md, "Reverse motion"). Off: the lattice is forward only and
+  // every field below is ignored.
+  bool reverse = false;
+  std::vector<double> reverseSpeedLevels{0.5, 1.0};  // m/s, increasing, magnitudes of reverse speeds
+  double directionChangeCost = 2.0;  // s charged for each cusp (a change of direction at standstill)
+  double reverseTimeCost = 1.0;      // s charged per second spent reversing, on top of the time itself
   bool operator==(const LatticeParams&) const = default;
 };
 
@@ -92,6 +99,9 @@ struct ParamSpec {
   double min;
   double max;
   std::string_view help;
+  // Reverse driving's parameters: written to problem files only when lattice.reverse is on, so
+  // files without reverse driving are written as they were before it existed.
+  bool reverseOnly = false;
 };
 const std::vector<ParamSpec>& parameterSpecs();
 

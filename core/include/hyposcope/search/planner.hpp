@@ -57,7 +57,9 @@ struct SolveResult {
   std::string message;                  // human-readable detail for the non-solution statuses
   std::vector<LatticeState> path;       // lattice states start .. goal (primary trajectory)
   std::vector<TrajectoryPose> trajectory;  // dense poses along the primary trajectory
-  double pathDuration = 0.0;            // s the robot drives along the primary trajectory
+  // s the robot drives along the primary trajectory; with lattice.reverse its cost, which adds the
+  // reversing and cusp costs to the time (docs/search_space.md, "Reverse motion")
+  double pathDuration = 0.0;
   double searchCost = 0.0;              // s, the cost the search optimised (mean over hypotheses)
   double epsilon = 0.0;                 // epsilon of the returned solution
   SolveStats stats;
