@@ -38,10 +38,26 @@ Scene comparisonFigure(const Problem& problem, std::span<const ModeRun> runs, co
     for (std::size_t i = 0; i < runs.size(); ++i) {
       PolylineLayer line;
       line.style = {modeColor(runs[i].mode, pal), std::max(1.5f, 5.0f - 1.5f * static_cast<float>(i)), std::nullopt};
-      std::vector<Point2> pts;
-      for (const auto& q : runs[i].result.trajectory) pts.push_back({q.x, q.y});
-      if (pts.size() >= 2) line.addPolyline(pts);
-      panel.layers.push_back({"paths/" + std::string(modeName(runs[i].mode)), true, std::move(line)});
+      scene_detail::DirectedPath path;
+      scene_detail::appendTrajectory(path, runs[i].result.trajectory);
+      const scene_detail::DirectedPieces pieces = scene_detail::splitByDirection(path);
+      const std::string name = "paths/" + std::string(modeName(runs[i].mode));
+      if (pieces.reverse.empty()) {
+        if (path.points.size() >= 2) line.addPolyline(path.points);
+        panel.layers.push_back({name, true, std::move(line)});
+        continue;
+      }
+      // Reverse driving: the reverse runs dashed, a cross at each cusp.
+      PolylineLayer reverse;
+      reverse.style = line.style;
+      reverse.style.dash = scene_detail::kReverseDash;
+      for (const auto& run : pieces.forward) line.addPolyline(run);
+      for (const auto& run : pieces.reverse) reverse.addPolyline(run);
+      PointLayer cusps;
+      for (const Point2& c : pieces.cusps) cusps.markers.push_back(scene_detail::cuspMarker(c, pal));
+      panel.layers.push_back({name, true, std::move(line)});
+      panel.layers.push_back({name + "/reverse", true, std::move(reverse)});
+      panel.layers.push_back({name + "/cusps", true, std::move(cusps)});
     }
     PolygonLayer goal;
     goal.polygons.push_back(scene_detail::disc(problem.goal.x, problem.goal.y, problem.goal.positionTolerance,

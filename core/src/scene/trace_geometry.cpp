@@ -55,18 +55,31 @@ void Geometry::appendEdge(std::vector<Point2>& out, const LatticeState& a, const
   }
 }
 
-std::vector<Point2> nodePathPolyline(const TraceState& s, const Geometry& geo, const std::vector<NodeId>& path,
-                                     ContextId c) {
-  std::vector<Point2> out;
+void Geometry::appendEdge(DirectedPath& out, const LatticeState& a, const LatticeState& b, bool skipFirst,
+                          std::optional<std::uint16_t> hint) const {
+  std::vector<Point2> pts;
+  const auto id = primitiveBetween(a, b, hint);
+  appendEdge(pts, a, b, skipFirst, id);
+  const bool reverse = id ? src_.space().controlSet().at(*id).reverse : src_.space().reversing(b);
+  for (const Point2& p : pts) out.append(p, reverse);
+}
+
+DirectedPath nodeDirectedPath(const TraceState& s, const Geometry& geo, const std::vector<NodeId>& path, ContextId c) {
+  DirectedPath out;
   for (std::size_t i = 0; i < path.size(); ++i) {
     const ReplayNode node = s.node(path[i], c);
     if (i == 0) {
-      out.push_back(geo.position(node.state));
+      out.append(geo.position(node.state), false);
       continue;
     }
     geo.appendEdge(out, s.node(path[i - 1], c).state, node.state, true, node.primitive);
   }
   return out;
+}
+
+std::vector<Point2> nodePathPolyline(const TraceState& s, const Geometry& geo, const std::vector<NodeId>& path,
+                                     ContextId c) {
+  return nodeDirectedPath(s, geo, path, c).points;
 }
 
 std::vector<Point2> trajectoryPoints(const std::vector<TrajectoryPose>& t) {
@@ -76,10 +89,35 @@ std::vector<Point2> trajectoryPoints(const std::vector<TrajectoryPose>& t) {
   return out;
 }
 
+void appendTrajectory(DirectedPath& out, const std::vector<TrajectoryPose>& t) {
+  for (std::size_t i = 0; i < t.size(); ++i) {
+    out.append({t[i].x, t[i].y}, t[i].speed < 0.0f || (i > 0 && t[i - 1].speed < 0.0f));
+  }
+}
+
+DirectedPath hypothesisDirectedPath(const TraceState& s, const Geometry& geo, const HypothesisPath& p) {
+  DirectedPath out = nodeDirectedPath(s, geo, p.prefix);
+  appendTrajectory(out, p.reroute);
+  return out;
+}
+
 std::vector<Point2> hypothesisPolyline(const TraceState& s, const Geometry& geo, const HypothesisPath& p) {
-  std::vector<Point2> out = nodePathPolyline(s, geo, p.prefix);
-  const auto t = trajectoryPoints(p.reroute);
-  out.insert(out.end(), t.begin(), t.end());
+  return hypothesisDirectedPath(s, geo, p).points;
+}
+
+DirectedPieces splitByDirection(const DirectedPath& path) {
+  DirectedPieces out;
+  const std::size_t n = path.points.size();
+  std::size_t runStart = 0;  // first point of the current run
+  for (std::size_t i = 1; i < n; ++i) {
+    const bool last = i + 1 == n;
+    if (!last && path.reverse[i + 1] == path.reverse[i]) continue;
+    auto& runs = path.reverse[i] ? out.reverse : out.forward;
+    runs.emplace_back(path.points.begin() + static_cast<std::ptrdiff_t>(runStart),
+                      path.points.begin() + static_cast<std::ptrdiff_t>(i) + 1);
+    if (!last) out.cusps.push_back(path.points[i]);
+    runStart = i;
+  }
   return out;
 }
 

@@ -59,17 +59,24 @@ std::pair<int, int> suggestedImageSize(const Scene& scene, int panelWidthPx, int
   return {std::max(1, panelW * columns), std::max(1, panelH * rows)};
 }
 
-std::vector<Point2> solutionPolyline(const TraceState& s, const SceneSource& source, double sampleSpacing) {
-  const scene_detail::Geometry geo(source, sampleSpacing);
+namespace scene_detail {
+
+DirectedPath solutionDirectedPath(const TraceState& s, const SceneSource& source, double sampleSpacing) {
+  const Geometry geo(source, sampleSpacing);
   const SolutionImproved* sol = s.bestSolution();
   if (!sol || sol->path.empty()) return {};
   const ReplayNode last = s.node(sol->path.back());
-  if (!last.candidate) return scene_detail::nodePathPolyline(s, geo, sol->path);  // SH, VEH: the lattice path
+  if (!last.candidate) return nodeDirectedPath(s, geo, sol->path);  // SH, VEH: the lattice path
   // A candidate: the primary hypothesis's history from the evaluation that created it.
   const auto path = s.hypothesisPath(s.hypothesisAt(0, last.createdAt));
-  if (path && path->rerouted) return scene_detail::hypothesisPolyline(s, geo, *path);
-  if (path && !path->prefix.empty()) return scene_detail::nodePathPolyline(s, geo, path->prefix);
-  return scene_detail::nodePathPolyline(s, geo, s.pathTo(sol->path.back()));
+  if (path && path->rerouted) return hypothesisDirectedPath(s, geo, *path);
+  if (path && !path->prefix.empty()) return nodeDirectedPath(s, geo, path->prefix);
+  return nodeDirectedPath(s, geo, s.pathTo(sol->path.back()));
 }
 
+}  // namespace scene_detail
+
+std::vector<Point2> solutionPolyline(const TraceState& s, const SceneSource& source, double sampleSpacing) {
+  return scene_detail::solutionDirectedPath(s, source, sampleSpacing).points;
+}
 }  // namespace hyposcope

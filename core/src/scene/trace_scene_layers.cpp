@@ -44,8 +44,10 @@ void TraceSceneBuilder::Impl::assemble(const TraceState& s) {
   auto hidden = [&](std::size_t kind) {
     return std::find(view->hidden.begin(), view->hidden.end(), kTraceLayerKinds[kind].name) != view->hidden.end();
   };
-  const std::vector<Point2> solution =
-      want("solution") ? solutionPolyline(s, *source, view->curveSampleSpacing) : std::vector<Point2>{};
+  const DirectedPath directed =
+      want("solution") ? solutionDirectedPath(s, *source, view->curveSampleSpacing) : DirectedPath{};
+  const std::vector<Point2>& solution = directed.points;
+  const DirectedPieces pieces = splitByDirection(directed);
   const std::optional<Bounds2> region = view->region ? view->region : searchRegion(s);
   bool anyEvaluated = false;
   for (const HypothesisState& h : s.hypotheses()) anyEvaluated = anyEvaluated || h.evaluated;
@@ -147,8 +149,21 @@ void TraceSceneBuilder::Impl::assemble(const TraceState& s) {
     if (want("solution")) {
       PolylineLayer sol;
       sol.style = {pal.solution, 3.0f, std::nullopt};
-      if (solution.size() >= 2) sol.addPolyline(solution);
+      if (pieces.reverse.empty()) {
+        if (solution.size() >= 2) sol.addPolyline(solution);
+      } else {
+        for (const auto& run : pieces.forward) sol.addPolyline(run);
+      }
       pushLine(kSolution, traceLayerPrefix(pi, kSolution), std::move(sol));
+      if (!pieces.reverse.empty()) {  // reverse driving: dashed, with a marker at each cusp
+        PolylineLayer rev;
+        rev.style = {pal.solution, 3.0f, kReverseDash};
+        for (const auto& run : pieces.reverse) rev.addPolyline(run);
+        pushLine(kSolution, traceLayerPrefix(pi, kSolution) + "/reverse", std::move(rev));
+        PointLayer cusps;
+        for (const Point2& c : pieces.cusps) cusps.markers.push_back(cuspMarker(c, pal));
+        push(kSolution, traceLayerPrefix(pi, kSolution) + "/cusps", std::move(cusps));
+      }
     }
     if (want("divergence")) push(kDivergence, traceLayerPrefix(pi, kDivergence), std::move(divergence));
     for (const Layer& l : statics[pi]) {
@@ -163,6 +178,11 @@ void TraceSceneBuilder::Impl::assemble(const TraceState& s) {
   for (const Panel& p : scene.panels) layers += p.layers.size();
   stats.layers = layers;
   legend(s, solution.size() >= 2, anyEvaluated);
+  if (!pieces.reverse.empty() && scene.legend.visible &&
+      std::find(view->hidden.begin(), view->hidden.end(), kTraceLayerKinds[kSolution].name) == view->hidden.end()) {
+    scene.legend.entries.push_back({pal.solution, "solution, reversing (dashed)", LegendKind::Line});
+    if (!pieces.cusps.empty()) scene.legend.entries.push_back({kCuspColor, "cusp (change of direction)", LegendKind::Marker});
+  }
 }
 
 void TraceSceneBuilder::Impl::legend(const TraceState& s, bool anySolution, bool anyEvaluated) {
