@@ -37,6 +37,27 @@ bool sameLine(const PolylineLayer& a, const PolylineLayer& b) {
   return true;
 }
 
+// The solution drawn by direction: forward runs solid, reverse runs dashed, a cross at each cusp.
+// Without reverse runs, the one solid line of the whole solution, as before reverse driving.
+struct SolutionLayers {
+  PolylineLayer line, reverse;
+  PointLayer cusps;
+};
+
+SolutionLayers solutionLayers(const std::vector<Point2>& solution, const DirectedPieces& pieces, const Palette& pal) {
+  SolutionLayers out;
+  out.line.style = {pal.solution, 3.0f, std::nullopt};
+  if (pieces.reverse.empty()) {
+    if (solution.size() >= 2) out.line.addPolyline(solution);
+    return out;
+  }
+  for (const auto& run : pieces.forward) out.line.addPolyline(run);
+  out.reverse.style = {pal.solution, 3.0f, kReverseDash};
+  for (const auto& run : pieces.reverse) out.reverse.addPolyline(run);
+  for (const Point2& c : pieces.cusps) out.cusps.markers.push_back(cuspMarker(c, pal));
+  return out;
+}
+
 }  // namespace
 
 void TraceSceneBuilder::Impl::assemble(const TraceState& s) {
@@ -147,22 +168,11 @@ void TraceSceneBuilder::Impl::assemble(const TraceState& s) {
     if (want("hypothesis_paths")) pushLine(kHypothesisPaths, traceLayerPrefix(pi, kHypothesisPaths), std::move(hypPaths));
     if (want("reroutes")) pushLine(kReroutes, traceLayerPrefix(pi, kReroutes), std::move(reroutes));
     if (want("solution")) {
-      PolylineLayer sol;
-      sol.style = {pal.solution, 3.0f, std::nullopt};
-      if (pieces.reverse.empty()) {
-        if (solution.size() >= 2) sol.addPolyline(solution);
-      } else {
-        for (const auto& run : pieces.forward) sol.addPolyline(run);
-      }
-      pushLine(kSolution, traceLayerPrefix(pi, kSolution), std::move(sol));
-      if (!pieces.reverse.empty()) {  // reverse driving: dashed, with a marker at each cusp
-        PolylineLayer rev;
-        rev.style = {pal.solution, 3.0f, kReverseDash};
-        for (const auto& run : pieces.reverse) rev.addPolyline(run);
-        pushLine(kSolution, traceLayerPrefix(pi, kSolution) + "/reverse", std::move(rev));
-        PointLayer cusps;
-        for (const Point2& c : pieces.cusps) cusps.markers.push_back(cuspMarker(c, pal));
-        push(kSolution, traceLayerPrefix(pi, kSolution) + "/cusps", std::move(cusps));
+      SolutionLayers sol = solutionLayers(solution, pieces, pal);
+      pushLine(kSolution, traceLayerPrefix(pi, kSolution), std::move(sol.line));
+      if (!pieces.reverse.empty()) {
+        pushLine(kSolution, traceLayerPrefix(pi, kSolution) + "/reverse", std::move(sol.reverse));
+        push(kSolution, traceLayerPrefix(pi, kSolution) + "/cusps", std::move(sol.cusps));
       }
     }
     if (want("divergence")) push(kDivergence, traceLayerPrefix(pi, kDivergence), std::move(divergence));
