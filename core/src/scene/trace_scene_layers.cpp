@@ -37,6 +37,27 @@ bool sameLine(const PolylineLayer& a, const PolylineLayer& b) {
   return true;
 }
 
+// The solution drawn by direction: forward runs solid, reverse runs dashed, a cross at each cusp.
+// Without reverse runs, the one solid line of the whole solution, as before reverse driving.
+struct SolutionLayers {
+  PolylineLayer line, reverse;
+  PointLayer cusps;
+};
+
+SolutionLayers solutionLayers(const std::vector<Point2>& solution, const DirectedPieces& pieces, const Palette& pal) {
+  SolutionLayers out;
+  out.line.style = {pal.solution, 3.0f, std::nullopt};
+  if (pieces.reverse.empty()) {
+    if (solution.size() >= 2) out.line.addPolyline(solution);
+    return out;
+  }
+  for (const auto& run : pieces.forward) out.line.addPolyline(run);
+  out.reverse.style = {pal.solution, 3.0f, kReverseDash};
+  for (const auto& run : pieces.reverse) out.reverse.addPolyline(run);
+  for (const Point2& c : pieces.cusps) out.cusps.markers.push_back(cuspMarker(c, pal));
+  return out;
+}
+
 }  // namespace
 
 void TraceSceneBuilder::Impl::assemble(const TraceState& s) {
@@ -44,8 +65,10 @@ void TraceSceneBuilder::Impl::assemble(const TraceState& s) {
   auto hidden = [&](std::size_t kind) {
     return std::find(view->hidden.begin(), view->hidden.end(), kTraceLayerKinds[kind].name) != view->hidden.end();
   };
-  const std::vector<Point2> solution =
-      want("solution") ? solutionPolyline(s, *source, view->curveSampleSpacing) : std::vector<Point2>{};
+  const DirectedPath directed =
+      want("solution") ? solutionDirectedPath(s, *source, view->curveSampleSpacing) : DirectedPath{};
+  const std::vector<Point2>& solution = directed.points;
+  const DirectedPieces pieces = splitByDirection(directed);
   const std::optional<Bounds2> region = view->region ? view->region : searchRegion(s);
   bool anyEvaluated = false;
   for (const HypothesisState& h : s.hypotheses()) anyEvaluated = anyEvaluated || h.evaluated;
@@ -145,10 +168,12 @@ void TraceSceneBuilder::Impl::assemble(const TraceState& s) {
     if (want("hypothesis_paths")) pushLine(kHypothesisPaths, traceLayerPrefix(pi, kHypothesisPaths), std::move(hypPaths));
     if (want("reroutes")) pushLine(kReroutes, traceLayerPrefix(pi, kReroutes), std::move(reroutes));
     if (want("solution")) {
-      PolylineLayer sol;
-      sol.style = {pal.solution, 3.0f, std::nullopt};
-      if (solution.size() >= 2) sol.addPolyline(solution);
-      pushLine(kSolution, traceLayerPrefix(pi, kSolution), std::move(sol));
+      SolutionLayers sol = solutionLayers(solution, pieces, pal);
+      pushLine(kSolution, traceLayerPrefix(pi, kSolution), std::move(sol.line));
+      if (!pieces.reverse.empty()) {
+        pushLine(kSolution, traceLayerPrefix(pi, kSolution) + "/reverse", std::move(sol.reverse));
+        push(kSolution, traceLayerPrefix(pi, kSolution) + "/cusps", std::move(sol.cusps));
+      }
     }
     if (want("divergence")) push(kDivergence, traceLayerPrefix(pi, kDivergence), std::move(divergence));
     for (const Layer& l : statics[pi]) {
@@ -163,6 +188,11 @@ void TraceSceneBuilder::Impl::assemble(const TraceState& s) {
   for (const Panel& p : scene.panels) layers += p.layers.size();
   stats.layers = layers;
   legend(s, solution.size() >= 2, anyEvaluated);
+  if (!pieces.reverse.empty() && scene.legend.visible &&
+      std::find(view->hidden.begin(), view->hidden.end(), kTraceLayerKinds[kSolution].name) == view->hidden.end()) {
+    scene.legend.entries.push_back({pal.solution, "solution, reversing (dashed)", LegendKind::Line});
+    if (!pieces.cusps.empty()) scene.legend.entries.push_back({kCuspColor, "cusp (change of direction)", LegendKind::Marker});
+  }
 }
 
 void TraceSceneBuilder::Impl::legend(const TraceState& s, bool anySolution, bool anyEvaluated) {
