@@ -31,10 +31,13 @@ Result<Scene> compareScene(CompareWindowState& c, DebugSession& a, DebugSession&
   Panel second = (*rb)->panels.at(0);
   scene.panels.at(0).title = "A: " + std::string(modeName(a.mode()));
   second.title = "B: " + std::string(modeName(b.mode()));
+  constexpr std::string_view kSolution = "result/solution";
   for (const Layer& l : second.layers) {
-    if (l.path.find("result/solution") == std::string::npos) continue;
+    const auto at = l.path.find(kSolution);
+    if (at == std::string::npos) continue;
     Layer copy = l;
-    copy.path = "compare/solution_b";
+    // Keeps the sub-layers apart (solution/reverse, solution/cusps with reverse driving).
+    copy.path = "compare/solution_b" + l.path.substr(at + kSolution.size());
     if (auto* pl = std::get_if<PolylineLayer>(&copy.content)) {
       pl->style.color = Palette::paper().everyHypothesis;
       pl->style.dash = Dash{};
