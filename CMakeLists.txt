@@ -11,6 +11,9 @@ endif()
 
 option(HYPOSCOPE_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(HYPOSCOPE_BUILD_BENCH "Build the benchmarks under bench/" ON)
+# libFuzzer targets under fuzz/ (make fuzz, docs/fuzzing.md): clang only; everything is built
+# with coverage instrumentation, AddressSanitizer and UndefinedBehaviorSanitizer.
+option(HYPOSCOPE_BUILD_FUZZ "Build the libFuzzer targets under fuzz/ (clang only)" OFF)
 
 add_compile_options(-Wall -Wextra -Wpedantic)
 
@@ -19,6 +22,13 @@ set(HYPOSCOPE_SANITIZE "" CACHE STRING "Sanitizers to build with: address,undefi
 if(HYPOSCOPE_SANITIZE)
   add_compile_options(-fsanitize=${HYPOSCOPE_SANITIZE} -fno-omit-frame-pointer -fno-sanitize-recover=all)
   add_link_options(-fsanitize=${HYPOSCOPE_SANITIZE})
+endif()
+if(HYPOSCOPE_BUILD_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "HYPOSCOPE_BUILD_FUZZ needs clang (libFuzzer): configure with CXX=clang++-14 CC=clang-14")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=address,undefined)
 endif()
 
 # Eigen: the viewer's camera, world/screen mapping and picking geometry (viewer/logic). Core keeps
@@ -48,4 +58,7 @@ if(HYPOSCOPE_BUILD_TESTS)
 endif()
 if(HYPOSCOPE_BUILD_BENCH)
   add_subdirectory(bench)
+endif()
+if(HYPOSCOPE_BUILD_FUZZ)
+  add_subdirectory(fuzz)
 endif()

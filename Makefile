@@ -6,6 +6,7 @@
 #   make bench    deps + build + every benchmark under bench/
 #   make test-sanitize  the whole suite built with AddressSanitizer + UndefinedBehaviorSanitizer
 #   make test-tsan      ThreadSanitizer over the server, live-trace and concurrent-planning tests
+#   make fuzz     clang-14 + libFuzzer; builds build-fuzz/ and runs each fuzz target FUZZ_SECONDS (docs/fuzzing.md)
 #   make clean    remove build/
 BUILD_DIR  ?= build
 BUILD_TYPE ?= Release
@@ -15,6 +16,8 @@ CTEST      ?= ctest
 
 SANITIZE_DIR ?= build-asan
 TSAN_DIR     ?= build-tsan
+FUZZ_DIR     ?= build-fuzz
+FUZZ_SECONDS ?= 20
 # Sanitizer runs stop at the first report; leaks inside the GL driver are not ours.
 SANITIZER_ENV = ASAN_OPTIONS=detect_leaks=1:halt_on_error=1:abort_on_error=1 \
                 UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 \
@@ -22,7 +25,7 @@ SANITIZER_ENV = ASAN_OPTIONS=detect_leaks=1:halt_on_error=1:abort_on_error=1 \
                 TSAN_OPTIONS=halt_on_error=1:second_deadlock_stack=1:suppressions=$(CURDIR)/tools/sanitizers/tsan.supp
 TSAN_TESTS ?= Server|Session|LiveTrace|TraceFollower|Concurrent|Font
 
-.PHONY: all deps configure build test serve bench clean test-sanitize test-tsan
+.PHONY: all deps configure build test serve bench clean test-sanitize test-tsan fuzz
 
 all: build
 
@@ -61,5 +64,10 @@ test-tsan: deps
 	$(CMAKE) --build $(TSAN_DIR) -j$(JOBS)
 	$(SANITIZER_ENV) $(CTEST) --test-dir $(TSAN_DIR) --output-on-failure -j$(JOBS) -R '$(TSAN_TESTS)'
 
+# Not part of `make test`: the fuzz build needs clang, which only this target installs.
+fuzz:
+	@./tools/install-deps.sh --fuzz
+	./tools/fuzz.sh --build $(FUZZ_DIR) --seconds $(FUZZ_SECONDS)
+
 clean:
-	rm -rf $(BUILD_DIR) $(SANITIZE_DIR) $(TSAN_DIR)
+	rm -rf $(BUILD_DIR) $(SANITIZE_DIR) $(TSAN_DIR) $(FUZZ_DIR)

@@ -2,6 +2,7 @@
 # Installs the Debian 12 packages hyposcope needs, and only those that are missing.
 # Idempotent: when everything is present it prints one line and touches nothing.
 # `apt-get update` runs only when something has to be installed.
+# --fuzz adds clang and libFuzzer (make fuzz); the normal build and tests do not need them.
 set -euo pipefail
 
 packages=(
@@ -20,6 +21,7 @@ packages=(
 # bundles its own npm, which Debian's npm package would conflict with: ask for it only when the
 # command is missing.
 command -v npm >/dev/null || packages+=(npm)
+[[ "${1:-}" == "--fuzz" ]] && packages+=(clang-14 libclang-rt-14-dev)
 
 missing=()
 for p in "${packages[@]}"; do
