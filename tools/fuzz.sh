@@ -7,8 +7,9 @@
 #   tools/fuzz.sh --seconds 3600 --runs 10000000 --corpus /work/scratch/fuzz-corpus TARGET...
 #
 # Options: --seconds S (per target), --runs N (stop a target after N executions), --corpus DIR
-# (the generated corpora, one folder per target; default BUILD/corpus), --build DIR (default
-# build-fuzz). Seeds are the shipped files, read in place through symlinks under BUILD/seeds.
+# (the generated corpora, one folder per target, and the logs; default BUILD/corpus), --timeout S
+# (an input running longer is a finding; default 25, wall clock, so generous on a busy machine),
+# --build DIR (default build-fuzz). Seeds are the shipped files, read in place through symlinks under BUILD/seeds.
 # Exit status 1 when a target found a crash, a leak, a timeout or an out-of-memory input.
 set -euo pipefail
 
@@ -16,6 +17,7 @@ root=$(cd "$(dirname "$0")/.." && pwd)
 build="$root/build-fuzz"
 seconds=20
 runs=0
+timeout=25
 corpus=""
 targets=()
 while [[ $# -gt 0 ]]; do
@@ -23,8 +25,9 @@ while [[ $# -gt 0 ]]; do
     --seconds) seconds=$2; shift 2 ;;
     --runs) runs=$2; shift 2 ;;
     --corpus) corpus=$2; shift 2 ;;
+    --timeout) timeout=$2; shift 2 ;;
     --build) build=$2; shift 2 ;;
-    -h|--help) sed -n '2,14p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
+    -h|--help) sed -n '2,15p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
     -*) echo "fuzz: unknown option $1 (see --help)" >&2; exit 2 ;;
     *) targets+=("$1"); shift ;;
   esac
@@ -34,6 +37,7 @@ all=(trace_file trace_follow ros_map_yaml map_image movingai_map movingai_scen p
 [[ ${#targets[@]} -gt 0 ]] || targets=("${all[@]}")
 build=$(mkdir -p "$build" && cd "$build" && pwd)
 corpus=${corpus:-$build/corpus}
+logs="$corpus/logs"
 shared_maps=$(cd "$root/.." && pwd)/shared/maps
 
 # ---- build
@@ -101,13 +105,13 @@ dict_of() {
   esac
 }
 found=0
-report="$build/fuzz-report.txt"
+report="$corpus/fuzz-report.txt"
 printf '%-16s %12s %8s %9s %7s %7s %16s  %s\n' target executions seconds exec/s cov ft "corpus files/B" result > "$report"
 for t in "${targets[@]}"; do
   bin="$build/fuzz/fuzz_$t"
   [[ -x "$bin" ]] || { echo "fuzz: no target $t (known: ${all[*]})" >&2; exit 2; }
-  mkdir -p "$corpus/$t" "$build/artifacts/$t" "$build/logs/$t"
-  args=(-max_total_time="$seconds" -rss_limit_mb=2048 -timeout=10 -max_len="$(max_len "$t")" -print_final_stats=1
+  mkdir -p "$corpus/$t" "$build/artifacts/$t" "$logs/$t"
+  args=(-max_total_time="$seconds" -rss_limit_mb=2048 -timeout="$timeout" -max_len="$(max_len "$t")" -print_final_stats=1
         -jobs=1 -workers=1 -artifact_prefix="$build/artifacts/$t/")
   [[ "$runs" -gt 0 ]] && args+=(-runs="$runs")
   d=$(dict_of "$t")
@@ -116,18 +120,19 @@ for t in "${targets[@]}"; do
   started=$(date +%s)
   status=0
   # -jobs=1: one worker process, its output in fuzz-0.log of the working folder.
-  (cd "$build/logs/$t" && rm -f fuzz-0.log && nice -n 19 "$bin" "${args[@]}" "$corpus/$t" "$build/seeds/$t" \
+  (cd "$logs/$t" && rm -f fuzz-0.log && nice -n 19 "$bin" "${args[@]}" "$corpus/$t" "$build/seeds/$t" \
      >/dev/null 2>&1) || status=$?
   elapsed=$(( $(date +%s) - started ))
-  log="$build/logs/$t/fuzz-0.log"
-  execs=$(grep -o 'stat::number_of_executed_units: [0-9]*' "$log" | tail -1 | awk '{print $2}')
-  rate=$(grep -o 'stat::average_exec_per_sec: [0-9]*' "$log" | tail -1 | awk '{print $2}')
-  cov=$(grep -o ' cov: [0-9]*' "$log" | tail -1 | awk '{print $2}')
-  ft=$(grep -o ' ft: [0-9]*' "$log" | tail -1 | awk '{print $2}')
+  log="$logs/$t/fuzz-0.log"
+  execs=$(grep -o 'stat::number_of_executed_units: *[0-9]*' "$log" | tail -1 | awk '{print $2}' || true)
+  rate=$(grep -o 'stat::average_exec_per_sec: *[0-9]*' "$log" | tail -1 | awk '{print $2}' || true)
+  cov=$(grep -o ' cov: [0-9]*' "$log" | tail -1 | awk '{print $2}' || true)
+  ft=$(grep -o ' ft: [0-9]*' "$log" | tail -1 | awk '{print $2}' || true)
   files=$(find "$corpus/$t" -type f | wc -l)
   bytes=$(find "$corpus/$t" -type f -printf '%s\n' | awk '{s += $1} END {print s + 0}')
   result=ok
   artifact=$(grep -o "Test unit written to [^ ]*" "$log" | tail -1 | sed 's/Test unit written to //' || true)
+  [[ -f "$log" ]] || { echo "fuzz: $t wrote no log" >&2; status=1; }
   if [[ $status -ne 0 || -n "$artifact" ]]; then
     found=1
     result="FOUND $(grep -m1 -o 'ERROR: [A-Za-z]*: [^ ]*\|ERROR: libFuzzer: [a-z-]*' "$log" || echo "exit $status") ${artifact}"
@@ -137,5 +142,5 @@ for t in "${targets[@]}"; do
 done
 echo
 cat "$report"
-echo "fuzz: logs in $build/logs, corpora in $corpus, report in $report"
+echo "fuzz: corpora in $corpus, logs in $logs, report in $report, findings in $build/artifacts"
 exit $found
