@@ -45,6 +45,9 @@ Result<json> parseJson(const std::string& text, const std::string& source) {
     return makeError(ErrorKind::Parse, source + ":" + std::to_string(line) + ":" +
                                            std::to_string(col) + ": invalid JSON (" + e.what() +
                                            ")");
+  } catch (const json::out_of_range& e) {
+    // A number beyond a double's range (1E10019) is out_of_range, not parse_error, and has no offset.
+    return makeError(ErrorKind::Parse, source + ": invalid JSON (" + e.what() + ")");
   }
 }
 
