@@ -3,8 +3,8 @@
 // to httplib's own request parser and router through a stream in memory. Input: the request line's
 // method and target ("GET /api/v1/traces/fixture/state?step=3"), a newline, then the body.
 //
-// The context is the server's, over the demo dataset and a traces folder holding one trace planned
-// at start-up ("fixture", with a second one for diffs). Plans and benchmarks are refused after
+// The context is the server's, over the demo dataset and a traces folder holding two traces planned
+// at start-up ("fixture" in GEGRH and "fixture_sh" in SH, for diffs) and "other" (trace_v3). Plans and benchmarks are refused after
 // their requests are read and checked (their pools are stopped), and routes that plan or render
 // on the GPU (figure.*, *.png) are left out: they would run for seconds per input. A 500 answer
 // is a finding: it is how httplib and the server report an exception from a handler.
@@ -65,14 +65,14 @@ class InProcessServer final : public httplib::Server {
   }
 };
 
-void planFixture(const std::filesystem::path& file) {
+void planFixture(const std::filesystem::path& file, Mode mode) {
   auto problem = readProblem(fuzz::sourceDir() / "datasets/demo/demo-d00_c02.json");
   if (!problem) std::abort();
   auto sink = TraceFileSink::create(file, traceMetadata(*problem));
   if (!sink) std::abort();
   StopCondition stop;
   stop.maxExpansions = 200;  // a short, deterministic search
-  (void)makePlanner(Mode::GEGRH)->solve(*problem, stop, sink->get());
+  (void)makePlanner(mode)->solve(*problem, stop, sink->get());
   if (!(*sink)->close()) std::abort();
 }
 
@@ -83,7 +83,8 @@ struct Harness {
   Harness() {
     const auto traces = fuzz::scratchDir() / "traces";
     std::filesystem::create_directories(traces);
-    planFixture(traces / "fixture.hpstrace");
+    planFixture(traces / "fixture.hpstrace", Mode::GEGRH);
+    planFixture(traces / "fixture_sh.hpstrace", Mode::SH);  // the same problem: a diff of the two works
     std::filesystem::copy_file(fuzz::sourceDir() / "tests/data/traces/trace_v3.hpstrace", traces / "other.hpstrace");
     ctx.options.dataDirs = {fuzz::sourceDir() / "datasets/demo"};
     ctx.options.tracesDir = traces;
@@ -108,7 +109,7 @@ struct Harness {
     registerTraceRoutes(http, ctx);
     registerStateRoutes(http, ctx);
     registerSnapshotRoutes(http, ctx);
-    for (const char* name : {"fixture.hpstrace", "other.hpstrace"}) {
+    for (const char* name : {"fixture.hpstrace", "fixture_sh.hpstrace", "other.hpstrace"}) {
       std::ifstream in(traces / name, std::ios::binary);
       kept.push_back({traces / name, std::string(std::istreambuf_iterator<char>(in), {})});
     }
@@ -127,7 +128,7 @@ struct Harness {
     }
   }
 
-  std::vector<std::pair<std::filesystem::path, std::string>> kept;  // the traces as planned
+  std::vector<std::pair<std::filesystem::path, std::string>> kept;  // the trace files as they were
 };
 
 }  // namespace
@@ -144,6 +145,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
              std::to_string(body.size()) + "\r\n\r\n";
   request += body;
   const std::string response = harness->http.handle(request);
+  static const bool verbose = std::getenv("HYPOSCOPE_FUZZ_VERBOSE") != nullptr;  // to check the seeds reach their routes
+  if (verbose) std::cerr << line << " -> " << response.substr(0, response.find('\r')) << " " << response.substr(response.find("\r\n\r\n") + 4, 200) << "\n";
   if (response.rfind("HTTP/1.1 500", 0) == 0) {
     std::cerr << "500 for request:\n" << request << "\nresponse:\n" << response << "\n";
     std::abort();
