@@ -12,7 +12,8 @@ nlohmann::json errorJson(const ApiError& e) {
 
 void replyError(httplib::Response& res, const ApiError& e) {
   res.status = e.status;
-  res.set_content(errorJson(e).dump(), "application/json");
+  // Messages quote what the client sent (a parameter, an id), which may be invalid UTF-8.
+  res.set_content(errorJson(e).dump(-1, ' ', false, nlohmann::json::error_handler_t::replace), "application/json");
   res.set_header("Cache-Control", "no-store");
 }
 
