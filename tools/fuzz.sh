@@ -9,7 +9,8 @@
 # Options: --seconds S (per target), --runs N (stop a target after N executions), --corpus DIR
 # (the generated corpora, one folder per target, and the logs; default BUILD/corpus), --timeout S
 # (an input running longer is a finding; default 25, wall clock, so generous on a busy machine),
-# --build DIR (default build-fuzz). Seeds are the shipped files, read in place through symlinks under BUILD/seeds.
+# --build DIR (default build-fuzz). Seeds are the shipped files, read in place through symlinks
+# under BUILD/seeds.
 # Exit status 1 when a target found a crash, a leak, a timeout or an out-of-memory input.
 set -euo pipefail
 
@@ -27,7 +28,7 @@ while [[ $# -gt 0 ]]; do
     --corpus) corpus=$2; shift 2 ;;
     --timeout) timeout=$2; shift 2 ;;
     --build) build=$2; shift 2 ;;
-    -h|--help) sed -n '2,15p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
+    -h|--help) awk 'NR > 1 && !/^#/ {exit} NR > 1 {sub(/^# ?/, ""); print}' "$0"; exit 0 ;;
     -*) echo "fuzz: unknown option $1 (see --help)" >&2; exit 2 ;;
     *) targets+=("$1"); shift ;;
   esac
@@ -131,11 +132,16 @@ for t in "${targets[@]}"; do
   files=$(find "$corpus/$t" -type f | wc -l)
   bytes=$(find "$corpus/$t" -type f -printf '%s\n' | awk '{s += $1} END {print s + 0}')
   result=ok
-  artifact=$(grep -o "Test unit written to [^ ]*" "$log" | tail -1 | sed 's/Test unit written to //' || true)
+  # slow-unit-* inputs are noted, not findings: the clock is wall time, and on a busy machine a
+  # pause of the process looks like a slow input (rerun it to see).
+  artifact=$(grep -o "Test unit written to [^ ]*" "$log" | grep -v "/slow-unit-" | tail -1 | sed 's/Test unit written to //' || true)
+  slow=$(grep -o "Test unit written to [^ ]*/slow-unit-[^ ]*" "$log" | tail -1 | sed 's/Test unit written to //' || true)
   [[ -f "$log" ]] || { echo "fuzz: $t wrote no log" >&2; status=1; }
   if [[ $status -ne 0 || -n "$artifact" ]]; then
     found=1
     result="FOUND $(grep -m1 -o 'ERROR: [A-Za-z]*: [^ ]*\|ERROR: libFuzzer: [a-z-]*' "$log" || echo "exit $status") ${artifact}"
+  elif [[ -n "$slow" ]]; then
+    result="ok (slowest input $(grep -o 'Slowest unit: [0-9]* s' "$log" | tail -1 | awk '{print $3}') s: $slow)"
   fi
   printf '%-16s %12s %8s %9s %7s %7s %16s  %s\n' "$t" "${execs:-?}" "$elapsed" "${rate:-?}" "${cov:-?}" "${ft:-?}" \
     "$files/$bytes" "$result" | tee -a "$report"
