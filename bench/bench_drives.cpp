@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "hyposcope/base/build_info.hpp"
+#include "hyposcope/base/text.hpp"
 #include "hyposcope/drive/drive_scenario.hpp"
 
 using namespace hyposcope;
@@ -25,18 +26,13 @@ struct Totals {
 
 std::vector<Mode> parseModes(const std::string& text) {
   std::vector<Mode> out;
-  std::size_t at = 0;
-  while (at <= text.size()) {
-    const std::size_t comma = text.find(',', at);
-    const std::string name = text.substr(at, comma == std::string::npos ? std::string::npos : comma - at);
+  for (const std::string& name : splitItems(text)) {
     auto m = parseMode(name);
     if (!m) {
       std::cerr << "bench_drives: " << m.error().message << "\n";
       std::exit(2);
     }
     out.push_back(*m);
-    if (comma == std::string::npos) break;
-    at = comma + 1;
   }
   return out;
 }

@@ -38,6 +38,7 @@
 #endif
 
 #include "hyposcope/base/build_info.hpp"
+#include "hyposcope/base/text.hpp"
 #include "hyposcope/search/planner.hpp"
 #include "hyposcope/problem/problem.hpp"
 #include "hyposcope/trace/trace_file.hpp"
@@ -94,17 +95,6 @@ double quantile(std::vector<double> v, double q) {
   return v[lo] + (v[hi] - v[lo]) * (pos - static_cast<double>(lo));
 }
 
-std::vector<std::string> splitList(const std::string& list) {
-  std::vector<std::string> out;
-  std::size_t start = 0;
-  while (start <= list.size()) {
-    const std::size_t comma = list.find(',', start);
-    out.push_back(list.substr(start, comma == std::string::npos ? std::string::npos : comma - start));
-    if (comma == std::string::npos) break;
-    start = comma + 1;
-  }
-  return out;
-}
 
 // Paired ratios variant/off of one measure, over every problem and repeat.
 template <class F>
@@ -183,10 +173,10 @@ int main(int argc, char** argv) {
       writeOptions.compress = false;
     } else if (a == "--hyps" && i + 1 < argc) {
       hypsList.clear();
-      for (const auto& s : splitList(argv[++i])) hypsList.push_back(static_cast<std::size_t>(std::stoul(s)));
+      for (const auto& s : splitItems(argv[++i])) hypsList.push_back(static_cast<std::size_t>(std::stoul(s)));
     } else if (a == "--sinks" && i + 1 < argc) {
       variants.clear();
-      for (const auto& s : splitList(argv[++i])) {
+      for (const auto& s : splitItems(argv[++i])) {
         const auto it = std::find_if(kVariantNames.begin(), kVariantNames.end(),
                                      [&](const char* n) { return s == n; });
         if (it == kVariantNames.end()) {
@@ -197,7 +187,7 @@ int main(int argc, char** argv) {
       }
     } else if (a == "--modes" && i + 1 < argc) {
       modes.clear();
-      for (const auto& name : splitList(argv[++i])) {
+      for (const auto& name : splitItems(argv[++i])) {
         auto m = parseMode(name);
         if (!m.ok()) {
           std::cerr << m.error().message << "\n";

@@ -9,6 +9,7 @@
 
 #include "args.hpp"
 #include "commands.hpp"
+#include "hyposcope/base/text.hpp"
 #include "hyposcope/drive/drive_figure.hpp"
 #include "hyposcope/drive/drive_scenario.hpp"
 #include "hyposcope/scene/svg_writer.hpp"
@@ -163,21 +164,9 @@ nlohmann::json resultJson(const DriveScenario& s, const DriveConfig& c, int inde
   return j;
 }
 
-std::vector<std::string> splitList(const std::string& text) {
-  std::vector<std::string> out;
-  std::size_t at = 0;
-  while (at <= text.size()) {
-    const std::size_t comma = text.find(',', at);
-    out.push_back(text.substr(at, comma == std::string::npos ? std::string::npos : comma - at));
-    if (comma == std::string::npos) break;
-    at = comma + 1;
-  }
-  return out;
-}
-
 Result<std::vector<int>> figureCycles(const Args& args) {
   std::vector<int> cycles;
-  for (const std::string& c : splitList(args.get("figure-cycles").value_or("0,1,2"))) {
+  for (const std::string& c : splitItems(args.get("figure-cycles").value_or("0,1,2"))) {
     char* end = nullptr;
     const long v = std::strtol(c.c_str(), &end, 10);
     if (c.empty() || *end != '\0' || v < 0 || v > 1000000) {
@@ -195,7 +184,7 @@ Result<void> writeFigure(const Args& args, const DriveWorld& world, const DriveC
   std::vector<DriveResult> more;
   std::vector<Mode> modes;
   if (auto m = args.get("figure-modes")) {
-    for (const std::string& name : splitList(*m)) {
+    for (const std::string& name : splitItems(*m)) {
       auto mode = parseMode(name);
       if (!mode) return makeError(ErrorKind::Invalid, "--figure-modes: " + mode.error().message);
       modes.push_back(*mode);

@@ -10,6 +10,7 @@
 
 #include "args.hpp"
 #include "commands.hpp"
+#include "hyposcope/base/text.hpp"
 #include "hyposcope/gen/generator.hpp"
 
 namespace hyposcope::cli {
@@ -90,13 +91,8 @@ void printParams(std::ostream& os) {
 
 std::set<std::string> splitIds(const std::string& list) {
   std::set<std::string> ids;
-  std::size_t pos = 0;
-  while (pos <= list.size()) {
-    const std::size_t comma = list.find(',', pos);
-    std::string id = list.substr(pos, comma == std::string::npos ? std::string::npos : comma - pos);
-    if (!id.empty()) ids.insert(id);
-    if (comma == std::string::npos) break;
-    pos = comma + 1;
+  for (std::string& id : splitItems(list)) {
+    if (!id.empty()) ids.insert(std::move(id));
   }
   return ids;
 }
