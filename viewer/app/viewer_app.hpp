@@ -50,6 +50,7 @@ struct CompareWindowState {
   std::optional<TraceSceneBuilder> builderA, builderB;
   Scene scene;
   std::uint64_t builtFor = ~0ull;
+  std::uint64_t drawnFor = ~0ull;  // the scene the canvas holds (drawn again only when it changes)
   std::string error;
 };
 

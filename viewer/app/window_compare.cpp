@@ -118,9 +118,16 @@ void drawCompareWindow(ViewerApp& app) {
   }
   const ImVec2 avail = ImGui::GetContentRegionAvail();
   const int w = std::max(16, static_cast<int>(avail.x)), h = std::max(16, static_cast<int>(avail.y));
-  if (app.compare.canvas.draw(app.renderer, app.compare.scene, w, h)) {
-    app.compare.canvas.show(static_cast<float>(w), static_cast<float>(h));
+  CompareWindowState& c = app.compare;
+  if (c.drawnFor != key || c.canvas.width() != w || c.canvas.height() != h) {
+    if (auto r = c.canvas.draw(app.renderer, c.scene, w, h); !r) {
+      ImGui::TextWrapped("cannot draw: %s", r.error().message.c_str());
+      ImGui::End();
+      return;
+    }
+    c.drawnFor = key;
   }
+  c.canvas.show(static_cast<float>(w), static_cast<float>(h));
   ImGui::End();
 }
 
