@@ -106,6 +106,7 @@ dict_of() {
   esac
 }
 found=0
+mkdir -p "$corpus"  # a fresh build folder has none yet
 report="$corpus/fuzz-report.txt"
 printf '%-16s %12s %8s %9s %7s %7s %16s  %s\n' target executions seconds exec/s cov ft "corpus files/B" result > "$report"
 for t in "${targets[@]}"; do
