@@ -7,24 +7,17 @@
 
 #include "hyposcope/drive/drive.hpp"
 #include "hyposcope/drive/drive_figure.hpp"
+#include "planner_fixtures.hpp"
 
 namespace hyposcope {
 namespace {
 
-constexpr double kRes = 0.25;
-
-void fillBox(CostMap& m, double x0, double y0, double x1, double y1, std::uint8_t cost) {
-  for (int y = 0; y < m.height(); ++y) {
-    for (int x = 0; x < m.width(); ++x) {
-      const auto c = m.cellCenter(x, y);
-      if (c[0] >= x0 && c[0] <= x1 && c[1] >= y0 && c[1] <= y1) m.mutableData()[y * m.width() + x] = cost;
-    }
-  }
-}
+using testing::blankMap;
+using testing::fillBox;
 
 // 40 x 30 m: outer walls, a central block from x 16 to 24 between a north and a south corridor.
 CostMap corridors() {
-  CostMap m = CostMap::create(static_cast<int>(40 / kRes), static_cast<int>(30 / kRes), kRes, {0, 0, 0}).value();
+  CostMap m = blankMap(40, 30);
   fillBox(m, 0, 0, 40, 3, kLethalCost);
   fillBox(m, 0, 27, 40, 30, kLethalCost);
   fillBox(m, 16, 11, 24, 19, kLethalCost);

@@ -5,19 +5,15 @@
 #include <cmath>
 
 #include "hyposcope/drive/plan_consistency.hpp"
+#include "planner_fixtures.hpp"
 
 namespace hyposcope {
 namespace {
 
 // A 20 x 10 m grid (0.25 m cells) with a 2 x 2 m block centred at (10, 5).
 CostMap gridWithBlock() {
-  CostMap m = CostMap::create(80, 40, 0.25, {0, 0, 0}).value();
-  for (int y = 0; y < m.height(); ++y) {
-    for (int x = 0; x < m.width(); ++x) {
-      const auto c = m.cellCenter(x, y);
-      if (std::abs(c[0] - 10.0) < 1.0 && std::abs(c[1] - 5.0) < 1.0) m.mutableData()[y * m.width() + x] = kLethalCost;
-    }
-  }
+  CostMap m = testing::blankMap(20, 10);
+  testing::fillBox(m, 9.0, 4.0, 11.0, 6.0);
   return m;
 }
 
