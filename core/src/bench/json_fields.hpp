@@ -87,6 +87,8 @@ class FieldReader {
   std::optional<Error> error_;
 };
 
+[[nodiscard]] ojson number(double v);  // null when not finite
+[[nodiscard]] ojson sampleJson(const SampleSummary& s);
 [[nodiscard]] ojson runJson(const RunRecord& r);
 [[nodiscard]] ojson sourceJson(const RunEnvironment& e);
 [[nodiscard]] ojson settingsJson(const BenchSettings& settings);

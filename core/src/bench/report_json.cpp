@@ -14,7 +14,13 @@ namespace {
 
 using benchjson::FieldReader;
 using benchjson::json;
+using benchjson::number;
 using benchjson::ojson;
+using benchjson::sampleJson;
+
+}  // namespace
+
+namespace benchjson {
 
 ojson number(double v) {
   return std::isfinite(v) ? ojson(v) : ojson(nullptr);
@@ -32,9 +38,6 @@ ojson sampleJson(const SampleSummary& s) {
           {"max", number(s.max)}};
 }
 
-}  // namespace
-
-namespace benchjson {
 
 ojson runJson(const RunRecord& r) {
   return {{"problem_index", r.problemIndex},

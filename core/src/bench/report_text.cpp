@@ -7,57 +7,18 @@
 
 #include "hyposcope/bench/benchmark.hpp"
 #include "base/json_io.hpp"
+#include "report_cells.hpp"
 
 namespace hyposcope {
 namespace {
 
-// Shortest text that reads back as the same double.
-std::string roundTrip(double v) {
-  char buf[64];
-  const auto [ptr, ec] = std::to_chars(buf, buf + sizeof buf, v);
-  if (ec != std::errc()) return "";
-  return {buf, ptr};
-}
-
-std::string fixed(double v, int decimals) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.*f", decimals, v);
-  return buf;
-}
-
-std::string csvField(const std::string& s) {
-  if (s.find_first_of(",\"\r\n") == std::string::npos) return s;
-  std::string out = "\"";
-  for (char c : s) {
-    if (c == '"') out += '"';
-    out += c;
-  }
-  return out + "\"";
-}
-
-std::string mdCell(const std::string& s) {
-  std::string out;
-  for (char c : s) {
-    if (c == '|') {
-      out += "\\|";
-    } else if (c == '\n' || c == '\r') {
-      out += ' ';
-    } else {
-      out += c;
-    }
-  }
-  return out;
-}
-
-std::string upper(std::string_view s) {
-  std::string out(s);
-  for (char& c : out) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
-  return out;
-}
-
-std::string gib(std::uint64_t bytes) {
-  return fixed(static_cast<double>(bytes) / (1024.0 * 1024.0 * 1024.0), 1) + " GiB";
-}
+using report::csvField;
+using report::fixed;
+using report::mdCell;
+using report::roundTrip;
+using report::upper;
+using report::meanCi;
+using report::sourceLine;
 
 std::string modeList(const BenchSettings& s) {
   std::string out;
@@ -77,15 +38,6 @@ std::string hypothesisList(const BenchSettings& s) {
   return out;
 }
 
-std::string sourceLine(const RunEnvironment& e) {
-  return "shard " + std::to_string(e.shard.index) + "/" + std::to_string(e.shard.count) +
-         ", jobs " + std::to_string(e.jobs) + ", " + e.date + ", " + e.machine.cpu + ", " +
-         std::to_string(e.machine.cores) + " logical CPUs, " + gib(e.machine.ramBytes) + " RAM" +
-         (e.machine.hostname.empty() ? "" : " (" + e.machine.hostname + ")") + ", hyposcope " +
-         e.version + " (" + e.gitRev + ", " + e.buildType + ", " + e.compiler + "), " +
-         fixed(e.wallTime, 1) + " s wall";
-}
-
 std::string settingsLine(const BenchResults& r) {
   return "dataset " + r.datasetName + " (" + std::to_string(r.datasetProblems) +
          " problems), modes " + modeList(r.settings) + ", hypotheses " +
@@ -101,13 +53,6 @@ std::string notComparableReason(const BenchResults& r) {
     }
   }
   return "the shards ran on different machines or builds";
-}
-
-// "0.123 ± 0.010"; "0.123 (n=1)" without an interval; "-" without data.
-std::string meanCi(const SampleSummary& s, int decimals) {
-  if (s.n == 0) return "-";
-  if (s.n == 1 || !std::isfinite(s.ci95)) return fixed(s.mean, decimals) + " (n=1)";
-  return fixed(s.mean, decimals) + " ± " + fixed(s.ci95, decimals);
 }
 
 std::string columnName(const GroupSummary& g) {
