@@ -19,6 +19,7 @@ namespace {
 
 constexpr const char* kHelp = R"(Usage: hyposcope bench DATASET [options]
        hyposcope bench merge DIR... --out DIR
+       hyposcope bench --drives SCENARIO[,SCENARIO...] [options]   (closed-loop drives; --drives --help)
 
 Plans every problem of DATASET (a folder with index.json) in every mode and hypothesis count and
 writes, into the output folder: summary.md (the paper's table: mean and 95% confidence interval of
@@ -210,6 +211,9 @@ int runMerge(const Argv& argv) {
 
 int runBench(const Argv& argv) {
   if (!argv.empty() && argv[0] == "merge") return runMerge(Argv(argv.begin() + 1, argv.end()));
+  for (const std::string& a : argv) {
+    if (a == "--drives" || a.rfind("--drives=", 0) == 0) return runBenchDrives(argv);
+  }
   Args args(argv,
             {"modes", "hypotheses", "time-limit", "epsilon", "out", "jobs", "shard", "max-runs"},
             {"resume"});

@@ -14,7 +14,8 @@ int runGen(const Argv& args);   // gen (datasets)
 int runTrace(const Argv& args);  // trace info/export/bookmark(s)/state/diff FILE
 int runRender(const Argv& args);  // render TRACE --step K -o OUT
 int runFigure(const Argv& args);  // figure PROBLEM --modes ... -o OUT
-int runBench(const Argv& args);  // bench DATASET, bench merge DIR...
+int runBench(const Argv& args);  // bench DATASET, bench merge DIR..., bench --drives SCENARIOS
+int runBenchDrives(const Argv& args);  // bench --drives SCENARIOS (from runBench)
 int runView(const Argv& args);   // view [TRACE | PROBLEM]: runs hyposcope-viewer
 int runServe(const Argv& args);  // serve [--port N]: runs hyposcope-server
 int runDrive(const Argv& args);  // drive SCENARIO: a closed-loop drive
