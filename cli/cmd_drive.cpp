@@ -49,19 +49,26 @@ Options:
 // Writes each cycle's newest map and records its search into DIR.
 class DriveRecorder final : public DriveObserver {
  public:
-  DriveRecorder(std::filesystem::path dir, std::size_t hypotheses) : dir_(std::move(dir)), hypotheses_(hypotheses) {}
+  explicit DriveRecorder(std::filesystem::path dir) : dir_(std::move(dir)) {}
 
   TraceSink* cycleSink(int cycle, const Problem& problem) override {
     close();
+    // Every map as this cycle planned over it: an older map is held in the newest one's frame
+    // (shifted by the drift since), so its file of an earlier cycle would not match the trace.
+    mapFiles_.clear();
+    for (std::size_t h = 0; h < problem.world.size(); ++h) {
+      char name[48];
+      if (h == 0) std::snprintf(name, sizeof name, "c%04d", cycle);
+      else std::snprintf(name, sizeof name, "c%04d_h%zu", cycle, h);
+      const std::string yaml = std::string("maps/") + name + ".yaml";
+      if (auto w = writeRosMap(problem.world.at(h), dir_ / yaml, std::string(name) + ".png"); !w) {
+        error_ = w.error().message;
+        return nullptr;
+      }
+      mapFiles_.push_back(yaml);
+    }
     char name[32];
     std::snprintf(name, sizeof name, "c%04d", cycle);
-    const std::string yaml = std::string("maps/") + name + ".yaml";
-    if (auto w = writeRosMap(problem.world.primary(), dir_ / yaml, std::string(name) + ".png"); !w) {
-      error_ = w.error().message;
-      return nullptr;
-    }
-    mapFiles_.insert(mapFiles_.begin(), yaml);
-    if (mapFiles_.size() > hypotheses_) mapFiles_.pop_back();
     Problem meta = problem;
     meta.mapPaths = mapFiles_;
     meta.mapDir = std::filesystem::absolute(dir_);
@@ -87,8 +94,7 @@ class DriveRecorder final : public DriveObserver {
 
  private:
   std::filesystem::path dir_;
-  std::size_t hypotheses_;
-  std::vector<std::string> mapFiles_;  // newest first
+  std::vector<std::string> mapFiles_;  // this cycle's, newest first
   std::string traceFile_;
   std::unique_ptr<TraceFileSink> sink_;
   std::string error_;
@@ -118,8 +124,14 @@ class ProgressObserver final : public DriveObserver {
   bool quiet_;
 };
 
-nlohmann::json resultJson(const DriveScenario& s, const DriveConfig& c, int index, const DriveResult& r,
-                          const nlohmann::json& recorded) {
+nlohmann::json poseRows(const std::vector<TrajectoryPose>& poses) {
+  nlohmann::json rows = nlohmann::json::array();
+  for (const TrajectoryPose& p : poses) rows.push_back({p.x, p.y, p.heading, p.speed});
+  return rows;
+}
+
+nlohmann::json resultJson(const DriveScenario& s, const DriveConfig& c, int index, const DriveWorld& world,
+                          const DriveResult& r, const nlohmann::json& recorded) {
   nlohmann::json j;
   j["format"] = "hyposcope-drive";
   j["version"] = 1;
@@ -130,6 +142,8 @@ nlohmann::json resultJson(const DriveScenario& s, const DriveConfig& c, int inde
   j["cycle_hz"] = c.cycleHz;
   j["outcome"] = std::string(driveOutcomeName(r.outcome));
   j["message"] = r.message;
+  j["truth_map"] = "truth.yaml";
+  j["goal"] = {{"x", world.goal.x}, {"y", world.goal.y}, {"tolerance", world.goal.positionTolerance}};
   j["metrics"] = {{"time", r.time},
                   {"distance", r.distance},
                   {"collisions", r.collisions},
@@ -149,7 +163,8 @@ nlohmann::json resultJson(const DriveScenario& s, const DriveConfig& c, int inde
                          {"status", std::string(solveStatusName(rec.status))},
                          {"followed", rec.followed},
                          {"planning_time", rec.planningTime},
-                         {"expansions", rec.expansions}};
+                         {"expansions", rec.expansions},
+                         {"plan", poseRows(rec.plan)}};
     if (rec.compared) {
       cj["vs_previous"] = {{"horizon", rec.vsPrevious.horizon},
                            {"mean_deviation", rec.vsPrevious.meanDeviation},
@@ -159,8 +174,7 @@ nlohmann::json resultJson(const DriveScenario& s, const DriveConfig& c, int inde
     if (i < recorded.size()) cj.update(recorded[i]);
     cycles.push_back(std::move(cj));
   }
-  auto& path = j["executed"] = nlohmann::json::array();
-  for (const TrajectoryPose& p : r.executed) path.push_back({p.x, p.y, p.heading, p.speed});
+  j["executed"] = poseRows(r.executed);
   return j;
 }
 
@@ -269,7 +283,7 @@ int runDrive(const Argv& argv) {
       std::cerr << "hyposcope drive: cannot create " << out.string() << ": " << ec.message() << "\n";
       return 1;
     }
-    recorder = std::make_unique<DriveRecorder>(out, static_cast<std::size_t>(config.hypotheses));
+    recorder = std::make_unique<DriveRecorder>(out);
   }
   if (args.has("figure")) {
     auto cycles = figureCycles(args);
@@ -284,8 +298,13 @@ int runDrive(const Argv& argv) {
       std::cerr << "hyposcope drive: recording: " << recorder->error() << "\n";
       return 1;
     }
+    // The ground truth, so that the drive plays back over it (docs/drives.md).
+    if (auto w = writeRosMap(world->truth, out / "truth.yaml", "truth.png"); !w) {
+      std::cerr << "hyposcope drive: " << w.error().message << "\n";
+      return 1;
+    }
     std::ofstream f(out / "drive.json");
-    f << resultJson(*scenario, config, index.value_or(0), r, recorder->cycles()).dump(1) << "\n";
+    f << resultJson(*scenario, config, index.value_or(0), *world, r, recorder->cycles()).dump(1) << "\n";
     if (!f) {
       std::cerr << "hyposcope drive: cannot write " << (out / "drive.json").string() << "\n";
       return 1;
