@@ -67,6 +67,15 @@ std::size_t countInPanels(const RgbaImage& img, const nlohmann::json& dump, Pred
 
 bool near(int a, int b, int tol = 12) { return std::abs(a - b) <= tol; }
 
+// Under AddressSanitizer the viewer process reports leaks inside the GL driver, which is
+// unloaded before the report so that they cannot be suppressed by name (tools/sanitizers/); the
+// viewer's own logic is leak-checked by its unit tests.
+#if defined(__SANITIZE_ADDRESS__)
+const std::string kLeakOptions = "ASAN_OPTIONS=${ASAN_OPTIONS}:detect_leaks=0 ";
+#else
+const std::string kLeakOptions;
+#endif
+
 class ViewerScript : public ::testing::Test {
  protected:
   void SetUp() override {
@@ -138,7 +147,7 @@ TEST_F(ViewerScript, DrivesTheRealViewerUnderXvfb) {
                                     << "screenshot " << (dir / "planned.png").string() << "\n"
                                     << "quit\n";
   const std::string cmd = "cd " + dir.string() + " && XDG_CONFIG_HOME=" + dir.string() +
-                          " timeout 300 xvfb-run -a -s '-screen 0 1920x1080x24' " + HYPOSCOPE_VIEWER +
+                          " " + kLeakOptions + "timeout 300 xvfb-run -a -s '-screen 0 1920x1080x24' " + HYPOSCOPE_VIEWER +
                           " --size 1600x900 --script " + (dir / "run.script").string();
   const CommandRun run = runCommand(cmd);
   ASSERT_EQ(run.status, 0) << run.output;
@@ -234,7 +243,7 @@ TEST_F(ViewerScript, BadInputIsAMessageInTheWindowNotACrash) {
                                     << "screenshot " << (dir / "after.png").string() << "\n"
                                     << "quit\n";
   const std::string cmd = "cd " + dir.string() + " && XDG_CONFIG_HOME=" + dir.string() +
-                          " timeout 120 xvfb-run -a -s '-screen 0 1920x1080x24' " + HYPOSCOPE_VIEWER +
+                          " " + kLeakOptions + "timeout 120 xvfb-run -a -s '-screen 0 1920x1080x24' " + HYPOSCOPE_VIEWER +
                           " --size 1280x720 --script " + (dir / "bad.script").string();
   const CommandRun run = runCommand(cmd);
   EXPECT_EQ(run.status, 1) << "two opens failed: the script says so in its exit code\n" << run.output;
@@ -247,6 +256,48 @@ TEST_F(ViewerScript, BadInputIsAMessageInTheWindowNotACrash) {
   EXPECT_NE(all.find("cannot open trace"), std::string::npos) << all;
   EXPECT_NE(all.find("cannot read problem"), std::string::npos) << all;
   EXPECT_EQ(png(dir / "after.png").width, 1280);
+}
+
+TEST_F(ViewerScript, StepsThroughARecordedDriveByCycleAndByEvent) {
+  const CommandRun rec = runCommand(std::string("\"") + HYPOSCOPE_CLI + "\" drive " +
+                                    (kSource / "tests/data/drives/block.json").string() +
+                                    " --mode gegrh --hypotheses 2 --quiet --out " + (dir / "drive").string());
+  ASSERT_TRUE(rec.status == 0 || rec.status == 3) << rec.output;
+  std::ofstream(dir / "drive.script") << "open " << (dir / "drive").string() << "\n"
+                                      << "goto 40\n"
+                                      << "cycle 2\n"
+                                      << "dump " << (dir / "c2.json").string() << "\n"
+                                      << "screenshot " << (dir / "c2.png").string() << "\n"
+                                      << "key ]\n"
+                                      << "dump " << (dir / "c3.json").string() << "\n"
+                                      << "cycle 99999\n"
+                                      << "quit\n";
+  const std::string cmd = "cd " + dir.string() + " && XDG_CONFIG_HOME=" + dir.string() +
+                          " " + kLeakOptions + "timeout 120 xvfb-run -a -s '-screen 0 1920x1080x24' " + HYPOSCOPE_VIEWER +
+                          " --size 1600x900 --script " + (dir / "drive.script").string();
+  const CommandRun run = runCommand(cmd);
+  EXPECT_EQ(run.status, 1) << "only 'cycle 99999' fails\n" << run.output;
+  const auto c2 = json(dir / "c2.json");
+  EXPECT_EQ(c2["cycle"], 2);
+  EXPECT_GE(c2["cycles"].get<int>(), 4);
+  EXPECT_NE(c2["source"].get<std::string>().find("cycle 2 of"), std::string::npos) << c2["source"];
+  const auto events = c2["events"].get<std::uint64_t>();
+  ASSERT_GT(events, 0u);
+  EXPECT_EQ(c2["event"].get<std::uint64_t>(), std::min<std::uint64_t>(40, events - 1)) << "the event carried over";
+  EXPECT_EQ(c2["drive_error"], "");
+  EXPECT_EQ(c2["mode"], "gegrh");
+  const auto c3 = json(dir / "c3.json");
+  EXPECT_EQ(c3["cycle"], 3) << "] is the next cycle";
+  EXPECT_EQ(c3["script_failures"], 0);
+  // The Drive window's playback draws the cycle's plan in the multi-hypothesis colour.
+  const RgbaImage shot = png(dir / "c2.png");
+  const Rgba plan = Palette::paper().multiHypothesis;
+  std::size_t planPixels = 0;
+  for (std::size_t i = 0; i + 3 < shot.pixels.size(); i += 4) {
+    planPixels += std::abs(shot.pixels[i] - plan.r) < 12 && std::abs(shot.pixels[i + 1] - plan.g) < 12 &&
+                  std::abs(shot.pixels[i + 2] - plan.b) < 12;
+  }
+  EXPECT_GT(planPixels, 200u) << "more than the legend's swatch: the plan across the map";
 }
 
 }  // namespace

@@ -15,11 +15,12 @@
 namespace {
 
 constexpr const char* kUsage =
-    "usage: hyposcope-viewer [TRACE | PROBLEM] [options]\n"
-    "       hyposcope view [TRACE | PROBLEM] [options]\n"
+    "usage: hyposcope-viewer [TRACE | PROBLEM | DRIVE] [options]\n"
+    "       hyposcope view [TRACE | PROBLEM | DRIVE] [options]\n"
     "\n"
     "The desktop debugger: step through a planner's search event by event. A trace file opens as\n"
-    "it is; a problem file is planned in a worker thread and the search is shown while it grows.\n"
+    "it is; a problem file is planned in a worker thread and the search is shown while it grows; a\n"
+    "recorded drive (hyposcope drive --out DIR: DIR or DIR/drive.json) opens cycle by cycle.\n"
     "\n"
     "options:\n"
     "  --mode M          plan a problem in M: sh, veh, peh, geh, gegrh (default: the problem's own)\n"

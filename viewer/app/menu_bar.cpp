@@ -19,6 +19,7 @@ void drawMenuBar(ViewerApp& app) {
       ImGui::EndMenu();
     }
     if (ImGui::MenuItem("Compare...")) w.compare = true;
+    if (ImGui::MenuItem("Drive...", nullptr, false, doc.drive() != nullptr)) w.drive = true;
     if (ImGui::MenuItem("Export view...")) w.exportView = true;
     ImGui::Separator();
     if (ImGui::MenuItem("Quit")) app.quitRequested = true;

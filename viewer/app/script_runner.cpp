@@ -159,6 +159,13 @@ void ScriptRunner::run(const ScriptCommand& c, ViewerApp& app, Backend& backend)
     framesToWait_ = kSettleFrames;
   } else if (v == "bookmark") {
     if (!doc.setBookmark(c.args[0])) fail(app, c, doc.messages().back().text);
+  } else if (v == "cycle") {
+    const auto k = number(0);
+    if (!k || *k < 0 || !doc.selectCycle(static_cast<std::size_t>(*k))) {
+      return fail(app, c, doc.drive() ? doc.status + (doc.messages().empty() ? "" : "; " + doc.messages().back().text)
+                                      : "no drive is open (open DIR/drive.json first)");
+    }
+    doc.state.windows.drive = true;
   } else if (v == "compare") {
     const bool ok = parseMode(c.args[0]) ? doc.planCompare(*parseMode(c.args[0])) : doc.openCompareTrace(c.args[0]);
     if (!ok) fail(app, c, doc.messages().back().text);
@@ -174,7 +181,7 @@ void ScriptRunner::run(const ScriptCommand& c, ViewerApp& app, Backend& backend)
     const std::string& n = c.args[0];
     bool* flag = n == "compare" ? &f.compare : n == "parameters" ? &f.parameters : n == "help" ? &f.help
                : n == "export" ? &f.exportView : n == "open" ? &f.openFile : n == "events" ? &f.events
-               : n == "map" ? &f.map : nullptr;
+               : n == "map" ? &f.map : n == "drive" ? &f.drive : nullptr;
     if (flag == nullptr) return fail(app, c, "unknown window '" + n + "'");
     *flag = on;
     framesToWait_ = 1;

@@ -51,6 +51,7 @@ void ViewerApp::buildFrame(float displayWidth, float displayHeight) {
   if (w.breakpoints) drawBreakpointsWindow(*this, tiled ? &t.breakpoints : nullptr);
   if (w.messages) drawMessagesWindow(*this, tiled ? &t.messages : nullptr);
   if (w.compare) drawCompareWindow(*this);
+  if (w.drive) drawDriveWindow(*this);
   if (w.parameters) drawParametersWindow(*this);
   if (w.exportView) drawExportWindow(*this);
   if (w.openFile) drawOpenWindow(*this);
@@ -90,7 +91,9 @@ int glfwKeyOf(Key k) {
     case Key::D3: return GLFW_KEY_3;
     case Key::Plus:
     case Key::Minus:
-    case Key::Question: return -1;  // typed characters
+    case Key::Question:
+    case Key::BracketRight:
+    case Key::BracketLeft: return -1;  // typed characters
   }
   return -1;
 }
@@ -109,6 +112,8 @@ void ViewerApp::handleKeys() {
     if (c == '+') doc.perform(Action::Faster);
     if (c == '-') doc.perform(Action::Slower);
     if (c == '?') doc.perform(Action::Help);
+    if (c == ']') doc.perform(Action::NextCycle);
+    if (c == '[') doc.perform(Action::PreviousCycle);
   }
 }
 
@@ -157,6 +162,12 @@ nlohmann::json ViewerApp::dump() const {
   j["node_panel"] = nodeLines;
   j["search_panel"] = searchLines;
   j["status"] = doc.status;
+  j["source"] = doc.sourceLabel();
+  if (doc.cycle()) {
+    j["cycle"] = *doc.cycle();
+    j["cycles"] = doc.drive()->cycleCount();
+    j["drive_error"] = drive.error;
+  }
   json bps = json::array();
   for (const auto& b : doc.breakpoints.items()) bps.push_back(formatBreakpoint(b));
   j["breakpoints"] = bps;

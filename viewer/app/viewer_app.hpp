@@ -54,6 +54,15 @@ struct CompareWindowState {
   std::string error;
 };
 
+struct DriveWindowState {
+  MapCanvas canvas;
+  Scene scene;                              // the playback picture of builtFor
+  const DriveSession* of = nullptr;         // the drive it was built from
+  std::size_t builtFor = ~std::size_t{0};   // the cycle
+  std::size_t drawnFor = ~std::size_t{0};   // the cycle the canvas holds
+  std::string error;
+};
+
 struct DialogState {
   std::array<char, 64> goTo{};
   std::array<char, 64> bookmark{};
@@ -88,6 +97,7 @@ class ViewerApp {
   render::Renderer& renderer;
   MapWindowState map;
   CompareWindowState compare;
+  DriveWindowState drive;
   DialogState dialogs;
   std::vector<std::string> nodeLines;    // what the node window drew last
   std::vector<std::string> searchLines;  // what the search window drew last
@@ -109,6 +119,7 @@ void drawNodeWindow(ViewerApp& app, const WindowRect* tile);
 void drawBreakpointsWindow(ViewerApp& app, const WindowRect* tile);
 void drawMessagesWindow(ViewerApp& app, const WindowRect* tile);
 void drawCompareWindow(ViewerApp& app);
+void drawDriveWindow(ViewerApp& app);
 void drawParametersWindow(ViewerApp& app);
 void drawExportWindow(ViewerApp& app);
 void drawOpenWindow(ViewerApp& app);

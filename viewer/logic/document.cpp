@@ -8,8 +8,12 @@ namespace hyposcope::viewer {
 Result<FileKind> detectFileKind(const std::filesystem::path& path) {
   std::error_code ec;
   if (std::filesystem::is_directory(path, ec)) {
-    return makeError(ErrorKind::Invalid, path.string() + " is a folder: open a trace (.hpstrace) or a problem (.json) in it");
+    if (std::filesystem::is_regular_file(path / kDriveRecordFile, ec)) return FileKind::Drive;
+    return makeError(ErrorKind::Invalid, path.string() +
+                                             " is a folder: open a trace (.hpstrace), a problem (.json) or a recorded drive "
+                                             "(a folder with drive.json) in it");
   }
+  if (path.filename() == kDriveRecordFile) return FileKind::Drive;
   std::ifstream in(path, std::ios::binary);
   if (!in) return makeError(ErrorKind::Io, "cannot open " + path.string());
   std::array<char, 64> head{};
@@ -45,7 +49,12 @@ bool ViewerDocument::open(const std::filesystem::path& path, std::optional<Mode>
     inform(Message::Level::Error, kind.error().message);
     return false;
   }
-  return *kind == FileKind::Trace ? openTrace(path, std::move(problemFile)) : planProblemFile(path, mode);
+  switch (*kind) {
+    case FileKind::Trace: return openTrace(path, std::move(problemFile));
+    case FileKind::Drive: return openDrive(path);
+    case FileKind::Problem: break;
+  }
+  return planProblemFile(path, mode);
 }
 
 bool ViewerDocument::openTrace(const std::filesystem::path& path, std::optional<std::filesystem::path> problemFile) {
@@ -63,6 +72,7 @@ bool ViewerDocument::openTrace(const std::filesystem::path& path, std::optional<
   }
   for (const auto& w : s->replay().warnings()) inform(Message::Level::Warning, w);
   recent.add(path);
+  leaveDrive();
   adopt(std::move(*s), path.filename().string(), std::nullopt);
   inform(Message::Level::Info, "opened " + path.string() + " (" + std::to_string(session_->size()) + " events)");
   return true;
@@ -86,6 +96,7 @@ bool ViewerDocument::plan(Problem problem, std::optional<Mode> mode, std::string
     return false;
   }
   const std::string what = label + " in " + std::string(modeName(problem.planner.mode));
+  leaveDrive();
   adopt(std::move(*s), what, std::move(problem));
   inform(Message::Level::Info, "planning " + what);
   return true;
@@ -101,7 +112,7 @@ bool ViewerDocument::replan(std::optional<Mode> mode) {
   return plan(*p, mode, label);
 }
 
-void ViewerDocument::adopt(DebugSession session, std::string label, std::optional<Problem> planned) {
+void ViewerDocument::adopt(DebugSession session, std::string label, std::optional<Problem> planned, bool keepView) {
   state_.reset();
   scene_ = {nullptr, nullptr};
   sceneKey_ = {};
@@ -116,7 +127,7 @@ void ViewerDocument::adopt(DebugSession session, std::string label, std::optiona
   markers.reset();
   events.update(session_->trace());
   markers.update(session_->trace());
-  camera.forget();
+  if (!keepView) camera.forget();
   state.selection = Selection{};
   state.selection.followLive = session_->status().growing;
   state.selection.event = state.selection.followLive && session_->size() > 0 ? session_->size() - 1 : 0;
@@ -141,6 +152,7 @@ void ViewerDocument::reportPlanEnd(const DebugSession& s, const std::string& lab
 }
 
 void ViewerDocument::tick(double seconds) {
+  tickDrive(seconds);
   if (session_) {
     if (session_->refresh() > 0 || events.rowCount() != session_->size()) {
       events.update(session_->trace());

@@ -18,6 +18,7 @@
 #include "navigator.hpp"
 #include "playback.hpp"
 #include "recent_files.hpp"
+#include "hyposcope/session/drive_session.hpp"
 #include "timeline_markers.hpp"
 #include "viewer_state.hpp"
 
@@ -29,8 +30,9 @@ struct Message {
   std::string text;
 };
 
-enum class FileKind : std::uint8_t { Trace, Problem };
-// A trace by its magic bytes, a problem by its JSON; the error says what the file is not.
+enum class FileKind : std::uint8_t { Trace, Problem, Drive };
+// A trace by its magic bytes, a recorded drive by its drive.json (the file or its folder), a
+// problem by its JSON; the error says what the file is not.
 [[nodiscard]] Result<FileKind> detectFileKind(const std::filesystem::path& path);
 
 class ViewerDocument {
@@ -50,6 +52,12 @@ class ViewerDocument {
   bool openCompareTrace(const std::filesystem::path& path);
   bool planCompare(Mode mode);
   void closeCompare();
+  // A recorded drive (drive.json or its folder): its cycles' searches, cycle 0 opened.
+  bool openDrive(const std::filesystem::path& path);
+  // Cycle i's search, at the same event (clamped); false (and a message) when it cannot open.
+  bool selectCycle(std::size_t i);
+  void stepCycle(int by);  // the next (1) or previous (-1) cycle
+  void toggleDrivePlaying();
 
   // ---- every frame
   // Takes in what the sessions produced, follows a live trace, plays `seconds` of playback.
@@ -70,6 +78,8 @@ class ViewerDocument {
   [[nodiscard]] DebugSession* session() { return session_.get(); }
   [[nodiscard]] const DebugSession* session() const { return session_.get(); }
   [[nodiscard]] DebugSession* compareSession() { return compare_.get(); }
+  [[nodiscard]] DriveSession* drive() { return drive_.get(); }
+  [[nodiscard]] std::optional<std::size_t> cycle() const { return cycle_; }
   [[nodiscard]] const Problem* problem() const;  // the session's, or the one being planned
   [[nodiscard]] std::uint64_t current() const { return state.selection.event; }
   // The state at the current event (cached until it moves); nullptr without events.
@@ -101,13 +111,21 @@ class ViewerDocument {
   MapCamera camera;
   RecentFiles recent;
   std::string status;  // the last navigation's word ("no graph_revised after event 120")
+  bool drivePlaying = false;  // cycles advance one per cycle period (tick)
 
  private:
-  void adopt(DebugSession session, std::string label, std::optional<Problem> planned);
+  // keepView: the camera stays (a change of cycle shows the same ground).
+  void adopt(DebugSession session, std::string label, std::optional<Problem> planned, bool keepView = false);
+  void tickDrive(double seconds);
+  void leaveDrive();
+  [[nodiscard]] std::string cycleLabel(std::size_t i) const;
   void reportPlanEnd(const DebugSession& s, const std::string& label);
 
   std::unique_ptr<DebugSession> session_;
   std::unique_ptr<DebugSession> compare_;
+  std::unique_ptr<DriveSession> drive_;  // a recorded drive, when one is open
+  std::optional<std::size_t> cycle_;     // its cycle the session shows
+  double driveClock_ = 0.0;
   std::optional<Problem> planned_;  // the problem of a plan (a file session finds its own)
   std::string sourceLabel_;
   std::string compareLabel_;

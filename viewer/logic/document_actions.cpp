@@ -124,6 +124,8 @@ void ViewerDocument::perform(Action action) {
     case A::GoTo: state.windows.goTo = true; break;
     case A::Bookmark: state.windows.bookmark = true; break;
     case A::Fit: camera.forget(); break;
+    case A::NextCycle: stepCycle(1); break;
+    case A::PreviousCycle: stepCycle(-1); break;
     case A::ShowPanel1: arrangement = {false, 0u}; break;
     case A::ShowPanel2: arrangement = {false, 1u}; break;
     case A::ShowPanel3: arrangement = {false, 2u}; break;

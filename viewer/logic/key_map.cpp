@@ -39,6 +39,8 @@ const std::vector<Shortcut>& shortcuts() {
       {{K::D0}, A::ShowAllPanels, "0", "show every panel"},
       {{K::O}, A::ToggleOverlay, "O", "overlay the hypotheses in one panel / side by side"},
       {{K::Escape}, A::ClearSelection, "Esc", "clear the selection"},
+      {{K::BracketRight}, A::NextCycle, "]", "next cycle of a recorded drive"},
+      {{K::BracketLeft}, A::PreviousCycle, "[", "previous cycle of a recorded drive"},
       {{K::Question}, A::Help, "?", "help"},
       {{K::F1}, A::Help, "F1", "help"},
   };

@@ -11,7 +11,7 @@ namespace hyposcope::viewer {
 
 enum class Key : std::uint8_t {
   Right, Left, Up, Down, PageUp, PageDown, Home, End, Space, Escape, F1, F5, F9,
-  Plus, Minus, Question,  // typed characters (their physical keys differ between layouts)
+  Plus, Minus, Question, BracketRight, BracketLeft,  // typed characters (their physical keys differ between layouts)
   N, R, S, E, G, B, F, O, D0, D1, D2, D3,
 };
 
@@ -26,7 +26,7 @@ enum class Action : std::uint8_t {
   NextOfKind, PreviousOfKind, NextRevision, PreviousRevision, NextSolution, PreviousSolution,
   NextEvaluation, PreviousEvaluation, NextBreakpoint, PreviousBreakpoint, ToggleNodeBreakpoint,
   PlayPause, Faster, Slower, GoTo, Bookmark, Fit, ShowPanel1, ShowPanel2, ShowPanel3, ShowAllPanels,
-  ToggleOverlay, ClearSelection, Help,
+  ToggleOverlay, ClearSelection, NextCycle, PreviousCycle, Help,
 };
 
 struct Shortcut {

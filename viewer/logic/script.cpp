@@ -8,7 +8,7 @@ namespace hyposcope::viewer {
 
 const std::vector<ScriptVerb>& scriptVerbs() {
   static const std::vector<ScriptVerb> verbs{
-      {"open", 1, 2, "open PATH [MODE]: a trace, or a problem planned in MODE (default: its own)"},
+      {"open", 1, 2, "open PATH [MODE]: a trace, a recorded drive (DIR or DIR/drive.json), or a problem planned in MODE"},
       {"plan", 0, 1, "plan [MODE]: plan the open problem again (in MODE)"},
       {"wait", 0, 1, "wait [SECONDS]: until the trace stops growing (default 120 s)"},
       {"step", 0, 1, "step [N]: N events forward, back when negative (default 1)"},
@@ -34,6 +34,7 @@ const std::vector<ScriptVerb>& scriptVerbs() {
       {"dump", 1, 1, "dump PATH.json: what the windows show (selection, panels, node panel text)"},
       {"bookmark", 1, -1, "bookmark NAME"},
       {"compare", 1, 1, "compare MODE|TRACE: plan the problem in another mode, or open a second trace"},
+      {"cycle", 1, 1, "cycle K: a recorded drive's cycle K, at the same event (clamped)"},
       {"export", 3, 3, "export PATH.png|PATH.svg WIDTH HEIGHT: the map view"},
       {"window", 2, 2, "window NAME on|off"},
       {"quit", 0, 0, "quit"},

@@ -19,6 +19,7 @@ struct WindowFlags {
   bool breakpoints = true;
   bool messages = true;
   bool compare = false;
+  bool drive = false;
   bool parameters = false;
   bool exportView = false;
   bool openFile = false;
