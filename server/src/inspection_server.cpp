@@ -106,6 +106,7 @@ struct InspectionServer::Impl {
     registerMetaRoutes(http, ctx);
     registerDatasetRoutes(http, ctx);
     registerBenchRoutes(http, ctx);
+    registerDriveRoutes(http, ctx);
     registerPlanRoutes(http, ctx);
     registerTraceRoutes(http, ctx);
     registerStateRoutes(http, ctx);
@@ -136,6 +137,9 @@ Result<std::unique_ptr<InspectionServer>> InspectionServer::create(ServerOptions
   ctx.catalog = std::move(*catalog);
   ctx.store = std::make_unique<TraceStore>(options.tracesDir, options.sessionCache);
   if (auto r = ctx.store->prepare(); !r) return r.error();
+  auto drives = DriveCatalog::open(options.driveDirs, *ctx.store);
+  if (!drives) return drives.error();
+  ctx.drives = std::move(*drives);
   ctx.cache = std::make_unique<SnapshotCache>(options.snapshotCacheBytes);
   ctx.render = std::make_unique<RenderPool>(options.renderWorkers);
   ctx.plans = std::make_unique<PlanPool>(*ctx.store, options.planWorkers, options.planQueue, options.planObserver);

@@ -12,6 +12,7 @@
 
 #include "bench_jobs.hpp"
 #include "dataset_catalog.hpp"
+#include "drive_catalog.hpp"
 #include "hyposcope/server/inspection_server.hpp"
 #include "plan_pool.hpp"
 #include "query.hpp"
@@ -25,6 +26,7 @@ struct ServerContext {
   ServerOptions options;
   std::unique_ptr<DatasetCatalog> catalog;
   std::unique_ptr<TraceStore> store;
+  std::unique_ptr<DriveCatalog> drives;
   std::unique_ptr<PlanPool> plans;
   std::unique_ptr<RenderPool> render;
   std::unique_ptr<SnapshotCache> cache;
@@ -41,6 +43,7 @@ void registerTraceRoutes(httplib::Server& http, ServerContext& ctx);
 void registerStateRoutes(httplib::Server& http, ServerContext& ctx);
 void registerSnapshotRoutes(httplib::Server& http, ServerContext& ctx);
 void registerBenchRoutes(httplib::Server& http, ServerContext& ctx);
+void registerDriveRoutes(httplib::Server& http, ServerContext& ctx);
 // Last: every GET outside /api/ is a file under the web folder.
 void registerStaticRoutes(httplib::Server& http, ServerContext& ctx);
 

@@ -24,6 +24,8 @@ Options:
                       listens on every interface: anyone who reaches it can plan and upload)
   --data DIR          a dataset folder holding index.json; repeat for several
   --traces DIR        where plans and uploads are stored (default ./hyposcope-traces)
+  --drives DIR        recorded drives (hyposcope drive --out): DIR/drive.json, or every
+                      sub-folder holding one; their cycles step in the Drive tab. Repeatable
   --web DIR           the inspector's static files (default: web/ of the source tree)
   --bench DIR         where benchmarks run on request keep their results (default TRACES/bench)
   --render-workers N  off-screen renderers, each with its own EGL context (default 2, 1..16)
@@ -73,6 +75,7 @@ Result<ParsedServerArgs> parseServerArgs(std::span<const std::string> args) {
        }},
       {"data", [&o](const std::string& v) -> Result<void> { o.dataDirs.emplace_back(v); return {}; }},
       {"traces", [&o](const std::string& v) -> Result<void> { o.tracesDir = v; return {}; }},
+      {"drives", [&o](const std::string& v) -> Result<void> { o.driveDirs.emplace_back(v); return {}; }},
       {"web", [&o](const std::string& v) -> Result<void> { o.webDir = v; return {}; }},
       {"bench", [&o](const std::string& v) -> Result<void> { o.benchDir = v; return {}; }},
       {"render-workers", intInto(o.renderWorkers, "render-workers", 1, 16)},

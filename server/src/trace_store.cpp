@@ -15,6 +15,7 @@ const char* sourceKindName(TraceSourceKind k) {
     case TraceSourceKind::Plan: return "plan";
     case TraceSourceKind::Upload: return "upload";
     case TraceSourceKind::Stored: return "stored";
+    case TraceSourceKind::Drive: return "drive";
   }
   return "stored";
 }
@@ -145,6 +146,12 @@ std::shared_ptr<TraceEntry> TraceStore::addPlan(PlanRequest request) {
   entry->phase = PlanPhase::Queued;
   entries_[id] = entry;
   return entry;
+}
+
+void TraceStore::addExternal(const std::string& id, const std::filesystem::path& file) {
+  const std::lock_guard lock(mutex_);
+  if (!validId(id) || entries_.count(id) != 0) return;
+  entries_[id] = std::make_shared<TraceEntry>(id, file, TraceSourceKind::Drive, randomHex(12));
 }
 
 void TraceStore::remove(const std::string& id) {

@@ -27,7 +27,7 @@ namespace hyposcope::server {
 
 inline constexpr const char* kTraceExtension = ".hpstrace";
 
-enum class TraceSourceKind : std::uint8_t { Plan, Upload, Stored };
+enum class TraceSourceKind : std::uint8_t { Plan, Upload, Stored, Drive };
 enum class PlanPhase : std::uint8_t { None, Queued, Planning, Finished, Cancelled, Failed };
 [[nodiscard]] const char* sourceKindName(TraceSourceKind k);
 [[nodiscard]] const char* planPhaseName(PlanPhase p);
@@ -87,6 +87,9 @@ class TraceStore {
   // 400 when it is not a readable trace file.
   [[nodiscard]] Checked<std::shared_ptr<TraceEntry>> addUpload(const std::filesystem::path& temp, const std::string& nameHint);
   [[nodiscard]] std::filesystem::path temporaryPath();
+  // A trace file outside the folder under a given id (a recorded drive's cycles); a second call
+  // with the same id keeps the first.
+  void addExternal(const std::string& id, const std::filesystem::path& file);
   // Forgets an entry that was never started (a plan refused by the pool).
   void remove(const std::string& id);
 

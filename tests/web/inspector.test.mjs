@@ -269,3 +269,61 @@ test('compare two modes, and the benchmark box plots', async () => {
   await page.close();
   assert.deepEqual(pageErrors, []);
 });
+
+test('a recorded drive steps by cycle and by event, plays, and its link reopens the cycle', async () => {
+  const page = await openPage(`${BASE}/`);
+  await page.click('[data-tab="drive"]');
+  const drives = await page.$$eval('#drive option', (os) => os.map((o) => o.value).filter(Boolean));
+  assert.deepEqual(drives, ['block-gegrh'], 'run.sh recorded one drive');
+  await page.selectOption('#drive', 'block-gegrh');
+  await page.waitForSelector('body[data-cycle="0"]', { timeout: 30000 });
+  await page.waitForSelector('body[data-trace="ended"]', { timeout: 30000 });
+  assert.equal(await page.inputValue('#trace'), 'block-gegrh.c0000');
+  const cycles = Number(await page.$eval('#drive-cycle', (e) => e.max)) + 1;
+  assert.ok(cycles >= 4, `the drive has ${cycles} cycles`);
+  // The header's trace list leaves the drive's cycles out, but for the open one.
+  const listed = await page.$$eval('#trace option', (os) => os.map((o) => o.value).filter((v) => v.includes('.c0')));
+  assert.deepEqual(listed, ['block-gegrh.c0000']);
+  const playbackShown = (k) => page.waitForFunction((c) => {
+    const img = document.getElementById('drive-playback');
+    return img.complete && img.naturalWidth > 0 && img.src.includes(`/cycles/${c}/`);
+  }, k, { timeout: 20000 });
+  await playbackShown(0);
+
+  // Step 40 of cycle 0, then ] : cycle 1's search at the same step (clamped to its events).
+  await page.fill('#step', '40');
+  await page.press('#step', 'Enter');
+  await waitShown(page, 40);
+  await page.evaluate(() => document.activeElement.blur());
+  await page.keyboard.press(']');
+  await page.waitForSelector('body[data-cycle="1"]', { timeout: 20000 });
+  await page.waitForFunction(() => document.getElementById('trace').value === 'block-gegrh.c0001', null, { timeout: 20000 });
+  const last1 = await lastStep(page);
+  assert.equal(await stepOf(page), Math.min(40, last1));
+  await playbackShown(1);
+  assert.match(await page.textContent('#drive-cycle-text'), /^cycle 1 of \d+ · t = 0\.5 s/);
+  await page.keyboard.press('[');
+  await page.waitForSelector('body[data-cycle="0"]', { timeout: 20000 });
+
+  // Play: the cycles advance on their own, one per cycle period; pause stops them.
+  await page.click('#drive-play');
+  await page.waitForFunction(() => Number(document.body.dataset.cycle) >= 3, null, { timeout: 30000 });
+  await page.click('#drive-play');
+  const paused = Number(await page.evaluate(() => document.body.dataset.cycle));
+  await page.waitForTimeout(1500);
+  assert.equal(Number(await page.evaluate(() => document.body.dataset.cycle)), paused, 'pause holds the cycle');
+  await waitShown(page, await stepOf(page));
+  await page.screenshot({ path: join(OUT, 'inspector_drive.png') });
+
+  // The link names the drive, the cycle and the step.
+  const link = await page.inputValue('#share-link');
+  assert.match(link, new RegExp(`drive=block-gegrh.*cycle=${paused}`));
+  const step = await stepOf(page);
+  const again = await openPage(link);
+  await again.waitForSelector(`body[data-cycle="${paused}"]`, { timeout: 30000 });
+  await waitShown(again, step);
+  assert.equal(await again.inputValue('#trace'), `block-gegrh.c${String(paused).padStart(4, '0')}`);
+  await again.close();
+  await page.close();
+  assert.deepEqual(pageErrors, []);
+});

@@ -29,7 +29,10 @@ traces=$(mktemp -d)
 log="$output/server.log"
 fifo="$traces/stdout"
 mkfifo "$fifo"
-"$server" --port 0 --data "$source_dir/datasets/demo" --traces "$traces/traces" >"$fifo" 2>"$log" &
+# A recorded drive for the Drive tab: the small block scenario of the tests (a second or two).
+"$(dirname "$server")/hyposcope" drive "$source_dir/tests/data/drives/block.json" --mode gegrh --hypotheses 2 --quiet \
+  --out "$traces/drives/block-gegrh" >"$output/drive.log" 2>&1 || [[ $? == 3 ]] || { cat "$output/drive.log"; exit 1; }
+"$server" --port 0 --data "$source_dir/datasets/demo" --traces "$traces/traces" --drives "$traces/drives" >"$fifo" 2>"$log" &
 pid=$!
 cleanup() {
   if kill -0 "$pid" 2>/dev/null; then kill -TERM "$pid"; wait "$pid" || true; fi

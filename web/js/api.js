@@ -64,6 +64,8 @@ export const api = {
   diff: (a, b) => get('/diff', { a, b }),
   bench: (d) => get(`/datasets/${enc(d)}/bench`),
   runBench: (d, body) => post(`/datasets/${enc(d)}/bench`, body),
+  drives: () => get('/drives'),
+  drive: (id) => get(`/drives/${enc(id)}`),
 };
 
 export function enc(s) { return encodeURIComponent(s); }

@@ -10,6 +10,7 @@ import { Sidebar } from './sidebar.js';
 import { Timeline } from './timeline.js';
 import { setupCompare } from './compare.js';
 import { setupBench } from './bench.js';
+import { setupDrive } from './drive.js';
 
 const $ = (id) => document.getElementById(id);
 
@@ -17,7 +18,7 @@ export const app = {
   meta: null,
   datasets: [],
   view: { dataset: '', problem: '', mode: 'gegrh', hypotheses: '2', trace: '', step: 0, panels: '', hidden: [],
-          layers: [], region: '', palette: 'paper' },
+          layers: [], region: '', palette: 'paper', drive: '', cycle: '' },
   info: null,          // GET /traces/{id}
   events: 0,           // events in the open trace so far
   growing: false,
@@ -28,7 +29,7 @@ export const app = {
   height: 768,
 };
 
-let snapshot, mapView, sidebar, timeline, pollTimer = null, openToken = 0;
+let snapshot, mapView, sidebar, timeline, drive, pollTimer = null, openToken = 0;
 
 export function status(message, error = false) {
   const s = $('status');
@@ -129,7 +130,8 @@ export async function openTrace(id, { step, follow = false } = {}) {
   if (token !== openToken) return;
   applyInfo(info);
   app.following = follow || step === undefined;
-  app.view.step = step !== undefined ? step : Math.max(0, app.events - 1);
+  // A step past the trace's end (a drive's next cycle, an old link) lands on its last event.
+  app.view.step = step !== undefined ? Math.min(step, Math.max(0, app.events - 1)) : Math.max(0, app.events - 1);
   if (info.plan !== undefined || info.dataset) syncPlanForm(info);
   await sidebar.traceOpened(info);
   if (app.growing) startPolling(token);
@@ -234,7 +236,8 @@ async function refreshTraceList() {
   const { traces } = await api.traces();
   const sel = $('trace');
   sel.replaceChildren(option('', '(open a stored trace)'),
-    ...traces.map((t) => option(t.id, `${t.id} (${t.mode ?? '?'}, ${t.events ?? 0} events${t.phase === 'none' ? '' : `, ${t.phase}`})`)));
+    ...traces.filter((t) => t.source !== 'drive' || t.id === app.view.trace)  // a drive's cycles: the Drive tab
+      .map((t) => option(t.id, `${t.id} (${t.mode ?? '?'}, ${t.events ?? 0} events${t.phase === 'none' ? '' : `, ${t.phase}`})`)));
   sel.value = app.view.trace || '';
 }
 
@@ -285,6 +288,7 @@ async function init() {
   timeline.init();
   setupCompare(app, { status, snapshotUrlFor: snapshotUrl });
   setupBench(app, { status });
+  drive = setupDrive(app, { openTrace, setView, status });
 
   $('dataset').addEventListener('change', () => { app.view.dataset = $('dataset').value; fillProblems(); refresh(); });
   $('problem').addEventListener('change', () => { app.view.problem = $('problem').value; refresh(); });
@@ -318,11 +322,15 @@ async function init() {
   const observer = new ResizeObserver(remeasure);
   observer.observe($('view'));
   observer.observe($('timeline'));
-  installKeys((action) => timeline.run(action));
+  installKeys((action) => {
+    if (action === 'next_cycle' || action === 'previous_cycle') drive.step(action === 'next_cycle' ? 1 : -1);
+    else timeline.run(action);
+  });
 
   await refreshTraceList().catch(fail);
   if (app.view.trace) await openTrace(app.view.trace, { step: url.step });
   else refresh();
+  await drive.init();
   document.body.dataset.ready = 'true';
 }
 

@@ -36,6 +36,8 @@ export const KEY_MAP = [
   { keys: ['0'], action: 'panels_all' },
   { keys: ['o', 'O'], action: 'overlay', help: ['O', 'overlay the hypotheses in one panel / side by side'] },
   { keys: ['Escape'], action: 'clear_selection', help: ['Esc', 'clear the selection'] },
+  { keys: [']'], action: 'next_cycle', help: ['] / [', 'next / previous cycle of a recorded drive'] },
+  { keys: ['['], action: 'previous_cycle' },
   { keys: ['?', 'F1'], action: 'help', help: ['?, F1', 'help'] },
 ];
 

@@ -1,7 +1,7 @@
 // The view lives in the page's URL (?dataset=..&problem=..&mode=..&trace=..&step=..&layers=..),
 // so a copied link opens the same view. Only what differs from the defaults is written.
 
-const KEYS = ['dataset', 'problem', 'mode', 'hypotheses', 'trace', 'step', 'panels', 'hidden', 'layers', 'region', 'palette'];
+const KEYS = ['dataset', 'problem', 'mode', 'hypotheses', 'trace', 'step', 'panels', 'hidden', 'layers', 'region', 'palette', 'drive', 'cycle'];
 
 export function readUrlState(search = window.location.search) {
   const q = new URLSearchParams(search);

@@ -29,6 +29,7 @@ struct ServerOptions {
   int port = 8080;                 // 0: any free port (bind() says which)
   std::vector<std::filesystem::path> dataDirs;  // dataset folders (index.json); --data, repeatable
   std::filesystem::path tracesDir = "hyposcope-traces";  // where plans and uploads are kept
+  std::vector<std::filesystem::path> driveDirs;  // recorded drives (drive.json, or folders of them); --drives, repeatable
   std::filesystem::path webDir;   // empty: the web/ folder of the source tree this was built from
   std::filesystem::path benchDir;  // empty: tracesDir/bench (results of benchmarks run on request)
   int httpThreads = 24;        // connections served at once (browsers keep 6 open per host)
