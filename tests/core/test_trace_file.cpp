@@ -384,6 +384,12 @@ TEST(TraceMetadata, MapHashFollowsContentAndGeometry) {
 // bytes per event for a realistic 100k-event stream (timed as the planner times it: an
 // expansion's edges share its time); asserts only that compression pays.
 TEST(TraceFile, MeasureBytesPerEvent) {
+#if defined(__SANITIZE_ADDRESS__)
+  // 2.6 s in a Release build; under AddressSanitizer generating the 100k synthetic events alone
+  // took more than 10 minutes (docs/fuzzing.md, "Sanitizers"), and it checks no memory handling
+  // that the other trace-file tests do not.
+  GTEST_SKIP() << "a size measurement over 100k events: too slow under AddressSanitizer (ctest's 600 s limit)";
+#endif
   SyntheticSearch search(2024, SyntheticOptions{3, 1500, 120, true});
   const auto events = search.run(100000);
   std::vector<std::uint8_t> raw;

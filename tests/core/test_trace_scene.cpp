@@ -149,7 +149,9 @@ TEST(TraceScene, OptionsChooseLayersAndPanels) {
   const Bounds2 r = *shScene.panels[0].region;
   EXPECT_TRUE(r.contains(sh.problem.start.x, sh.problem.start.y));
   EXPECT_TRUE(r.contains(sh.problem.goal.x, sh.problem.goal.y));
-  for (const Point2& q : linesOf(shScene.panels[0], "expansions").points()) {
+  // Named: a range-for over a temporary's member would read it after it is gone (ASan found it).
+  const PolylineLayer expansions = linesOf(shScene.panels[0], "expansions");
+  for (const Point2& q : expansions.points()) {
     ASSERT_TRUE(r.contains(q.x, q.y)) << q.x << ", " << q.y;
   }
   TraceViewOptions whole;
