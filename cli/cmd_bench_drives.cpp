@@ -8,6 +8,7 @@
 
 #include "args.hpp"
 #include "commands.hpp"
+#include "drive_args.hpp"
 #include "hyposcope/base/text.hpp"
 #include "hyposcope/bench/drive_bench.hpp"
 
@@ -41,20 +42,6 @@ Exit status: 0 done; 3 done, but some drives could not start (outcome "error"); 
 could not be read or an output not written; 2 bad usage.
 )";
 
-Result<std::vector<int>> parseCycles(const std::string& text) {
-  std::vector<int> cycles;
-  for (const std::string& c : splitItems(text)) {
-    char* end = nullptr;
-    const long v = std::strtol(c.c_str(), &end, 10);
-    if (c.empty() || *end != '\0' || v < 0 || v > 1000000) {
-      return makeError(ErrorKind::Invalid, "--figure-cycles: '" + c + "' is not a cycle number");
-    }
-    cycles.push_back(static_cast<int>(v));
-  }
-  if (cycles.size() > 3) return makeError(ErrorKind::Invalid, "--figure-cycles: at most three cycles");
-  return cycles;
-}
-
 Result<DriveBenchSettings> settingsFrom(Args& args) {
   DriveBenchSettings s;
   if (auto m = args.get("modes")) {
@@ -81,7 +68,7 @@ Result<DriveBenchSettings> settingsFrom(Args& args) {
     s.figureDrive = static_cast<int>(*figure);
   }
   if (auto c = args.get("figure-cycles")) {
-    auto cycles = parseCycles(*c);
+    auto cycles = parseFigureCycles(*c);
     if (!cycles) return cycles.error();
     s.figureCycles = *cycles;
   }

@@ -9,6 +9,7 @@
 
 #include "args.hpp"
 #include "commands.hpp"
+#include "drive_args.hpp"
 #include "hyposcope/base/text.hpp"
 #include "hyposcope/drive/drive_figure.hpp"
 #include "hyposcope/drive/drive_scenario.hpp"
@@ -178,20 +179,6 @@ nlohmann::json resultJson(const DriveScenario& s, const DriveConfig& c, int inde
   return j;
 }
 
-Result<std::vector<int>> figureCycles(const Args& args) {
-  std::vector<int> cycles;
-  for (const std::string& c : splitItems(args.get("figure-cycles").value_or("0,1,2"))) {
-    char* end = nullptr;
-    const long v = std::strtol(c.c_str(), &end, 10);
-    if (c.empty() || *end != '\0' || v < 0 || v > 1000000) {
-      return makeError(ErrorKind::Invalid, "--figure-cycles: '" + c + "' is not a cycle number");
-    }
-    cycles.push_back(static_cast<int>(v));
-  }
-  if (cycles.size() > 3) return makeError(ErrorKind::Invalid, "--figure-cycles: at most three cycles");
-  return cycles;
-}
-
 // The figure: this drive, and the same drive in each further mode (config keeps the cycles' maps).
 Result<void> writeFigure(const Args& args, const DriveWorld& world, const DriveConfig& config, const DriveResult& first) {
   const std::vector<int>& cycles = config.keepMapsAt;
@@ -286,7 +273,7 @@ int runDrive(const Argv& argv) {
     recorder = std::make_unique<DriveRecorder>(out);
   }
   if (args.has("figure")) {
-    auto cycles = figureCycles(args);
+    auto cycles = parseFigureCycles(args.get("figure-cycles").value_or("0,1,2"));
     if (!cycles) return usageError("drive", cycles.error().message);
     config.keepMapsAt = *cycles;
   }

@@ -22,14 +22,7 @@ using report::meanCi;
 using report::roundTrip;
 using report::upper;
 
-std::string modeList(const DriveBenchSettings& s) {
-  std::string out;
-  for (Mode m : s.modes) {
-    if (!out.empty()) out += ',';
-    out += modeName(m);
-  }
-  return out;
-}
+std::string modeList(const DriveBenchSettings& s) { return report::modeList(s.modes); }
 
 std::string settingsLine(const DriveBenchResults& r) {
   return std::to_string(r.settings.drives) + " seeded drives per scenario and mode, modes " + modeList(r.settings) +

@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "hyposcope/bench/bench_stats.hpp"
 #include "hyposcope/bench/benchmark.hpp"
@@ -55,6 +56,16 @@ inline std::string mdCell(const std::string& s) {
 inline std::string upper(std::string_view s) {
   std::string out(s);
   for (char& c : out) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
+  return out;
+}
+
+// "sh,veh,gegrh".
+inline std::string modeList(const std::vector<Mode>& modes) {
+  std::string out;
+  for (Mode m : modes) {
+    if (!out.empty()) out += ',';
+    out += modeName(m);
+  }
   return out;
 }
 

@@ -20,14 +20,7 @@ using report::upper;
 using report::meanCi;
 using report::sourceLine;
 
-std::string modeList(const BenchSettings& s) {
-  std::string out;
-  for (Mode m : s.modes) {
-    if (!out.empty()) out += ',';
-    out += modeName(m);
-  }
-  return out;
-}
+std::string modeList(const BenchSettings& s) { return report::modeList(s.modes); }
 
 std::string hypothesisList(const BenchSettings& s) {
   std::string out;
