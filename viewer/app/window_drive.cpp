@@ -10,6 +10,9 @@
 namespace hyposcope::viewer {
 
 void drawDriveWindow(ViewerApp& app) {
+  // Over the right-hand column (search, node), so that the map stays in view.
+  const ImVec2 display = ImGui::GetIO().DisplaySize;
+  ImGui::SetNextWindowPos(ImVec2(std::max(0.0f, display.x - 580.0f), 40.0f), ImGuiCond_FirstUseEver);
   ImGui::SetNextWindowSize(ImVec2(560, 620), ImGuiCond_FirstUseEver);
   ViewerDocument& doc = app.doc;
   if (!ImGui::Begin("Drive", &doc.state.windows.drive)) {
