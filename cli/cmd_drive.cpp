@@ -28,8 +28,10 @@ constexpr const char* kHelp = R"(Usage: hyposcope drive SCENARIO [options]
 Drives a simulated vehicle from the scenario's start to its goal through the ground truth: each
 cycle the perception model gives the newest map, the planner plans over the newest N maps
 (primary = newest) and the vehicle follows the plan for one cycle. Prints one line per cycle and
-the drive's metrics (docs/drives.md); with --out, writes every cycle's map and search trace and
-DIR/drive.json (the drive's index: cycles, their traces, the driven path and the metrics).
+the drive's metrics (docs/drives.md); with --out, writes every cycle's maps and search trace, the
+ground truth (truth.yaml) and DIR/drive.json (the drive's index: cycles, their traces, maps and
+plans, the driven path and the metrics). Step through it with 'hyposcope view DIR', or serve it
+with 'hyposcope serve --drives DIR'.
 
 Options:
   --mode M          sh | veh | peh | geh | gegrh (default sh)
@@ -38,7 +40,7 @@ Options:
   --expansions N    expansion budget per plan (default: the scenario's, 30000; 0 = none)
   --time-cap S      seconds of driving before the drive stops (default: the scenario's, 300)
   --index I         which seeded drive of the scenario (default 0)
-  --out DIR         write maps/, traces/ and drive.json into DIR
+  --out DIR         write maps/, traces/, truth.yaml and drive.json into DIR
   --figure FILE     an SVG of the successive plans at --figure-cycles over their maps, one
                     panel for this drive and one for each of --figure-modes driven the same way
   --figure-cycles L comma-separated cycles, at most three (default 0,1,2)
