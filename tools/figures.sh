@@ -24,4 +24,7 @@ for m in sh veh gegrh; do "$bin" plan "$field" --mode "$m" --hypotheses 2 | grep
 echo "figures: the goal-edge worlds"
 "$bin" figure datasets/examples/goal_edge/goal_edge.json --modes sh,veh,gegrh -o "$out/goal_edge.png"
 "$bin" figure datasets/examples/goal_edge_routes/goal_edge_routes.json --modes sh,veh,geh -o "$out/goal_edge_routes.png"
+echo "figures: successive plans of closed-loop drive 7 of datasets/drives/demo_field.json, SH and GEGRH"
+"$bin" drive datasets/drives/demo_field.json --index 7 --mode sh --hypotheses 3 --quiet --figure "$out/drive_plans.svg" \
+  --figure-cycles 1,2,3 --figure-modes gegrh | grep -E "^(outcome|consistency)" || true
 echo "figures: written to $out/ (look at them before committing)"
