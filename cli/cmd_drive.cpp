@@ -76,7 +76,11 @@ class DriveRecorder final : public DriveObserver {
     meta.mapPaths = mapFiles_;
     meta.mapDir = std::filesystem::absolute(dir_);
     traceFile_ = std::string("traces/") + name + ".hpstrace";
-    auto sink = TraceFileSink::create(dir_ / traceFile_, traceMetadata(meta));
+    // Compressed: a drive records a search per cycle (a GEGRH drive of the demo scenario wrote
+    // 632 MB raw), and the drive loop, not a person, waits for the writer.
+    TraceWriteOptions compressed;
+    compressed.compress = true;
+    auto sink = TraceFileSink::create(dir_ / traceFile_, traceMetadata(meta), compressed);
     if (!sink) {
       error_ = sink.error().message;
       return nullptr;

@@ -10,13 +10,14 @@ bin="$build/bin/hyposcope"
 [[ -x "$bin" && -x "$build/bin/hyposcope-server" ]] || { echo "serve: $bin or hyposcope-server not built; run make" >&2; exit 1; }
 port=${PORT:-8080}
 host=${HOST:-127.0.0.1}
-# Recorded closed-loop drives for the Drive tab, made once (under a minute): drive 7 of the demo
-# scenario in SH and in GEGRH (both reach the goal; docs/drives.md shows their plans).
+# Recorded closed-loop drives for the Drive tab, made once (under a minute): the first 12 s of
+# drive 7 of the demo scenario in SH and in GEGRH (docs/drives.md shows their plans), about
+# 25 cycles each (a whole GEGRH drive records a few hundred MB of traces).
 for mode in sh gegrh; do
   drive="$build/drives/demo-field-7-$mode"
   if [[ ! -f "$drive/drive.json" ]]; then
     echo "serve: recording a demo drive into $drive (once)"
-    "$bin" drive datasets/drives/demo_field.json --index 7 --mode "$mode" --hypotheses 3 --quiet --out "$drive" >/dev/null \
+    "$bin" drive datasets/drives/demo_field.json --index 7 --mode "$mode" --hypotheses 3 --time-cap 12 --quiet --out "$drive" >/dev/null \
       || [[ $? == 3 ]]
   fi
 done
