@@ -42,7 +42,11 @@ void drawSearchWindow(ViewerApp& app, const WindowRect* tile) {
   line(buf);
   std::string counts = "nodes:";
   for (std::size_t i = 0; i < kReplayStatusCount; ++i) {
-    counts += " " + std::string(replayStatusName(static_cast<ReplayStatus>(i))) + " " + std::to_string(sum.counts[i]);
+    // Appended piece by piece: GCC 12 warns (-Wrestrict, falsely) on " " + std::string(...) here.
+    counts += ' ';
+    counts += replayStatusName(static_cast<ReplayStatus>(i));
+    counts += ' ';
+    counts += std::to_string(sum.counts[i]);
   }
   line(counts);
   if (ImGui::BeginTable("hyps", 4, ImGuiTableFlags_Borders | ImGuiTableFlags_SizingStretchProp)) {
@@ -61,7 +65,9 @@ void drawSearchWindow(ViewerApp& app, const WindowRect* tile) {
       ImGui::TextUnformatted(h.reroute.c_str());
       ImGui::TableNextColumn();
       ImGui::TextUnformatted(h.goalEdgeCost.c_str());
-      app.searchLines.push_back("h" + std::to_string(h.hypothesis) + ": " + h.divergence + "; " + h.reroute + "; " + h.goalEdgeCost);
+      std::string text = "h" + std::to_string(h.hypothesis);
+      text += ": " + h.divergence + "; " + h.reroute + "; " + h.goalEdgeCost;
+      app.searchLines.push_back(std::move(text));
     }
     ImGui::EndTable();
   }
