@@ -65,8 +65,12 @@ void drawSearchWindow(ViewerApp& app, const WindowRect* tile) {
       ImGui::TextUnformatted(h.reroute.c_str());
       ImGui::TableNextColumn();
       ImGui::TextUnformatted(h.goalEdgeCost.c_str());
-      std::string text = "h" + std::to_string(h.hypothesis);
-      text += ": " + h.divergence + "; " + h.reroute + "; " + h.goalEdgeCost;
+      std::string text = "h";
+      text += std::to_string(h.hypothesis);
+      for (const std::string* part : {&h.divergence, &h.reroute, &h.goalEdgeCost}) {
+        text += part == &h.divergence ? ": " : "; ";
+        text += *part;
+      }
       app.searchLines.push_back(std::move(text));
     }
     ImGui::EndTable();
