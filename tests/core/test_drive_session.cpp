@@ -139,6 +139,11 @@ TEST_F(DriveSessionTest, BadDriveFilesAreErrorsNamingTheFileAndTheField) {
   auto bp = writeVariant(badPlan);
   ASSERT_FALSE(bp);
   EXPECT_NE(bp.error().message.find("cycles[1].plan"), std::string::npos) << bp.error().message;
+  nlohmann::json noState = j;
+  noState["cycles"][0].erase("state");
+  auto ns = writeVariant(noState);
+  ASSERT_FALSE(ns);
+  EXPECT_NE(ns.error().message.find("cycles[0].state: missing"), std::string::npos) << ns.error().message;
   nlohmann::json badMode = j;
   badMode["mode"] = "fast";
   EXPECT_FALSE(writeVariant(badMode));

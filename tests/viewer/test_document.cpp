@@ -84,6 +84,36 @@ TEST_F(DocumentTest, BadTracesGiveMessagesAndKeepTheOpenSession) {
   EXPECT_TRUE(d.apply(Move::Next));
 }
 
+TEST_F(DocumentTest, BadDrivesGiveMessagesAndKeepTheOpenSession) {
+  ViewerDocument d = doc();
+  ASSERT_TRUE(d.open(kSample));
+  const std::uint64_t size = d.session()->size();
+  // A folder with a drive.json that is not one, one whose cycle traces are missing, no cycles.
+  std::filesystem::create_directories(dir / "bad_drive");
+  std::ofstream(dir / "bad_drive" / "drive.json") << "{\"format\": ";
+  EXPECT_FALSE(d.open(dir / "bad_drive"));
+  EXPECT_TRUE(hasError(d, "cannot open drive"));
+  std::filesystem::create_directories(dir / "lost_traces");
+  std::ofstream(dir / "lost_traces" / "drive.json")
+      << R"({"format": "hyposcope-drive", "version": 1, "mode": "sh", "outcome": "reached", "cycles": [)"
+      << R"({"cycle": 0, "time": 0, "state": [1, 2, 0, 0.5], "status": "optimal", "trace": "traces/c0000.hpstrace",)"
+      << R"( "maps": []}]})";
+  EXPECT_FALSE(d.open(dir / "lost_traces" / "drive.json"));
+  EXPECT_TRUE(hasError(d, "c0000.hpstrace"));
+  std::filesystem::create_directories(dir / "no_cycles");
+  std::ofstream(dir / "no_cycles" / "drive.json")
+      << R"({"format": "hyposcope-drive", "version": 1, "mode": "sh", "outcome": "reached", "cycles": []})";
+  EXPECT_FALSE(d.open(dir / "no_cycles"));
+  EXPECT_TRUE(hasError(d, "no cycles"));
+  EXPECT_FALSE(d.selectCycle(1));
+  EXPECT_NE(d.status.find("no drive is open"), std::string::npos) << d.status;
+  // Still the first trace, still navigable.
+  ASSERT_NE(d.session(), nullptr);
+  EXPECT_EQ(d.session()->size(), size);
+  EXPECT_EQ(d.drive(), nullptr);
+  EXPECT_TRUE(d.apply(Move::Next));
+}
+
 TEST_F(DocumentTest, TruncatedAndCorruptedTracesOpenWhatIsLeftOrSayWhyNot) {
   const auto good = bytesOf(kSample);
   // Cut at many places, and flip bytes at many places: never a throw, always a session or a message.

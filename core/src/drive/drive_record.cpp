@@ -36,6 +36,16 @@ class Fields {
     }
     return it->get<std::string>();
   }
+  // One [x, y, heading, speed] (required).
+  std::optional<TrajectoryPose> pose(const json& j, const char* key, const std::string& where) {
+    const auto it = j.find(key);
+    if (it == j.end() || !it->is_array() || it->size() != 4 ||
+        !std::all_of(it->begin(), it->end(), [](const json& v) { return v.is_number(); })) {
+      fail(where + key, it == j.end() ? "missing" : "expected [x, y, heading, speed], got " + it->dump());
+      return std::nullopt;
+    }
+    return TrajectoryPose{(*it)[0].get<float>(), (*it)[1].get<float>(), (*it)[2].get<float>(), (*it)[3].get<float>()};
+  }
   // [x, y, heading, speed] rows.
   std::vector<TrajectoryPose> poses(const json& j, const char* key, const std::string& where) {
     std::vector<TrajectoryPose> out;
@@ -71,8 +81,7 @@ RecordedCycle readCycle(Fields& f, const json& c, const std::string& where, cons
   rc.followed = c.value("followed", false);
   rc.planningTime = f.number(c, "planning_time", where, 0.0);
   rc.expansions = static_cast<std::uint64_t>(std::max(0.0, f.number(c, "expansions", where, 0.0)));
-  const auto state = f.poses(json{{"s", json::array({c.value("state", json::array())})}}, "s", where + "state");
-  if (state.size() == 1) rc.state = {state[0].x, state[0].y, state[0].heading, state[0].speed};
+  if (const auto p = f.pose(c, "state", where)) rc.state = {p->x, p->y, p->heading, p->speed};
   if (c.contains("trace")) rc.trace = dir / f.text(c, "trace", where);
   if (const auto m = c.find("maps"); m != c.end() && m->is_array()) {
     for (const json& name : *m) {
