@@ -122,6 +122,30 @@ TEST(Reverse, ABoxedInStartSaysSo) {
   }
 }
 
+// Boxed in in the newest map only: the older map is free, so the multi-hypothesis modes could
+// search its free space, but no trajectory the robot can drive leaves the start; they stop at once
+// as SH does (before this, GEGRH spent its whole budget dropping every goal it reached).
+TEST(Reverse, AStartBoxedInInTheNewestMapStopsEveryMultiHypothesisMode) {
+  CostMap newest = blankMap(12.0, 10.0);
+  const VehicleParams v;
+  // Thin walls 0.3 m ahead and behind, across the map: the goal beyond is free but out of reach.
+  fillBox(newest, 5.0 + v.length / 2 + 0.3, 0.0, 5.0 + v.length / 2 + 0.8, 10.0);
+  fillBox(newest, 5.0 - v.length / 2 - 0.8, 0.0, 5.0 - v.length / 2 - 0.3, 10.0);
+  const Problem p = makeProblem({std::move(newest), blankMap(12.0, 10.0)}, {5.0, 5.0, 0.0, 0.0}, 10.0, 5.0, 0.5);
+  for (Mode m : {Mode::PEH, Mode::GEH, Mode::GEGRH}) {
+    const SolveResult r = solve(m, p);
+    SCOPED_TRACE(std::string(modeName(m)) + ": " + r.message);
+    EXPECT_EQ(r.status, SolveStatus::NoPath);
+    EXPECT_NE(r.message.find("boxed in"), std::string::npos);
+    EXPECT_NE(r.message.find("in the primary (newest) map"), std::string::npos);
+    EXPECT_EQ(r.stats.expansions, 0u);
+  }
+  // The same start with the older map as the newest: solved, it is the newest map that decides.
+  Problem swapped = p;
+  swapped.world = WorldStack::create({p.world.at(1), p.world.at(0)}).value();
+  EXPECT_TRUE(hasSolution(solve(Mode::GEGRH, swapped).status));
+}
+
 TEST(Reverse, ControlSetAddsReversePrimitivesAfterTheForwardOnes) {
   LatticeParams l;
   const VehicleParams v;

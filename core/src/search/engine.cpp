@@ -220,7 +220,7 @@ std::string Engine::boxedInMessage() const {
   const bool reverse = space_.lattice().reverse;
   return std::string("the start is boxed in: no ") + (reverse ? "forward or reverse" : "forward") +
          " motion from the start pose is collision-free and within the speed limits" +
-         (mode_ == Mode::SH ? "" : " in this mode") +
+         (mode_ == Mode::SH ? "" : multiHypothesis() ? " in the primary (newest) map" : " in this mode") +
          (reverse ? "" : " (reverse driving is off: lattice.reverse in the problem file)");
 }
 
@@ -276,6 +276,16 @@ SolveResult Engine::run() {
     }
     s.g = meanCost(s.gh);
   }
+  // Every solution of a multi-hypothesis mode is a trajectory in the primary (newest) map. When
+  // none leaves the start there, the older maps' free space still lets the search run, and every
+  // goal it reaches is dropped (seen in a closed-loop drive: 800 goal evaluations, no solution, the
+  // whole budget spent). Stop at once, as SH does on a boxed-in start.
+  bool primaryBoxedIn = false;
+  if (multiHypothesis()) {
+    std::vector<LatticeEdge> out;
+    space_.successorsIn(startState, 0, out);
+    primaryBoxedIn = out.empty();
+  }
   if (multiHypothesis() && mode_ != Mode::PEH) s.h = heuristicOf(s);
   s.hParent.fill(kNoNode);
   s.hSegment.fill(-1);
@@ -289,6 +299,7 @@ SolveResult Engine::run() {
 
   FinishReason reason = FinishReason::Exhausted;
   for (;;) {
+    if (primaryBoxedIn) break;
     ++iteration_;
     ++stats_.iterations;
     if (emitter_.on()) emitter_.emit(0, IterationStarted{iteration_, epsilon_});
