@@ -7,6 +7,7 @@
 
 #include "hyposcope/drive/drive.hpp"
 #include "hyposcope/drive/drive_figure.hpp"
+#include "hyposcope/drive/drive_scenario.hpp"
 #include "planner_fixtures.hpp"
 
 namespace hyposcope {
@@ -136,6 +137,32 @@ TEST(Drive, AStartInsideAnObstacleOfTheTruthIsACollisionAtOnce) {
   EXPECT_EQ(r.outcome, DriveOutcome::Collision) << r.message;
   EXPECT_EQ(r.collisions, 1);
   expectDrivenPathHonest(w, r);
+}
+
+// Seen in the debugger (docs/drives.md): in drive 17 of the bundled scenario a rock the newest
+// map shows just ahead leaves GEGRH no primary trajectory from the start. It used to spend each
+// cycle's 50 000 expansions evaluating goals it then dropped (time_limit_no_solution after ~800
+// evaluations); the primary reroute from the start proves it at once, so the cycle ends no_path.
+TEST(Drive, GegrhEndsAHopelessCycleAtOnceInsteadOfSpendingItsBudget) {
+  auto scenario = readDriveScenario(std::string(HYPOSCOPE_SOURCE_DIR) + "/datasets/drives/demo_field.json");
+  ASSERT_TRUE(scenario) << scenario.error().message;
+  auto world = makeDriveWorld(*scenario, 17);
+  ASSERT_TRUE(world) << world.error().message;
+  DriveConfig c = scenario->config;
+  c.mode = Mode::GEGRH;
+  c.hypotheses = 3;
+  c.timeCap = 6.0;
+  const DriveResult r = runDrive(*world, c);
+  std::size_t hopeless = 0;
+  for (const DriveCycleRecord& rec : r.cycles) {
+    SCOPED_TRACE("cycle " + std::to_string(rec.cycle));
+    EXPECT_NE(rec.status, SolveStatus::TimeLimitNoSolution);
+    if (rec.status == SolveStatus::NoPath) {
+      ++hopeless;
+      EXPECT_LT(rec.expansions, c.expansionsPerCycle / 4);
+    }
+  }
+  EXPECT_GE(hopeless, 1u) << "the drive still meets its hopeless cycles";
 }
 
 }  // namespace

@@ -229,7 +229,7 @@ std::string Engine::boxedInMessage() const {
 bool Engine::improvePath() {
   // while OPEN not empty:
   while (!open_.empty()) {
-    if (timeUp()) return false;
+    if (timeUp() || primaryUnreachable_) return false;
     const NodeId n = open_.pop();        // n <- OPEN.pop()
     nodes_[n].status = NodeStatus::Closed;  // CLOSED <- n
     if (nodes_[n].isGoal) {              // if n is goal:
@@ -349,6 +349,10 @@ SolveResult Engine::run() {
     result.message = reason == FinishReason::Exhausted ? "the search space was exhausted without reaching the goal"
                                                        : "the deadline passed before any solution was found";
     if (reason == FinishReason::Exhausted && !startHasExit_) result.message = boxedInMessage();
+    if (primaryUnreachable_) {
+      result.message = "no trajectory in the primary (newest) map reaches the goal from the start: the reroute from "
+                       "the start searched every one it could reach";
+    }
   }
   result.stats = stats_;
   if (emitter_.on()) {

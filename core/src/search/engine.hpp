@@ -119,7 +119,10 @@ class Engine {
   std::unordered_map<std::uint64_t, RerouteResult> goalRerouteCache_;  // (h, from) -> reroute to the goal
   std::vector<std::unique_ptr<BackwardSearch>> backward_;  // per hypothesis, made at its first goal reroute
   NodeId startNode_ = kNoNode;
-  bool startHasExit_ = false;  // some edge out of the start is allowed in this mode (boxed-in message)
+  bool startHasExit_ = false;
+  // GEH, GEGRH: the primary reroute from the start searched all it could reach and found no way
+  // to the goal, so no candidate can ever be valid in the primary map (every one is dropped).
+  bool primaryUnreachable_ = false;  // some edge out of the start is allowed in this mode (boxed-in message)
   std::uint32_t lostAtStart_ = 0;  // GEGRH: hypotheses the start cannot reach the goal in (run())
   std::vector<std::vector<std::uint8_t>> disputed_;  // per hypothesis: marked grid cells (empty: none)
   // disputesMet's per-expansion memo: for node disputeCacheNode_, per hypothesis, the last

@@ -128,6 +128,7 @@ void Engine::evaluateGoal(NodeId n) {
         rec.primaryValid = true;
       }
     } else {
+      if (h == 0 && mode_ != Mode::PEH && from == startNode_ && r.exhausted) primaryUnreachable_ = true;
       // Failed reroute: the hypothesis is charged the path's own (colliding) cost plus a penalty.
       rec.cost[h] = nodes_[n].gh[h] + params_.failedReroutePenalty;
       rec.failed[h] = true;

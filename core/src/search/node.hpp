@@ -51,6 +51,7 @@ struct RerouteResult {
   std::uint64_t expansions = 0;
   ContextId context = 0;
   NodeId fromNode = kNoNode;            // where it started (after any back-off)
+  bool exhausted = false;               // failed having searched all it could reach, not out of budget
 };
 
 // A goal node's evaluation: per hypothesis, its cost and the trajectory the hypothesis would drive.

@@ -69,12 +69,19 @@ RerouteResult Rerouter::run(const RerouteRequest& req) {
   open.push(start, {req.epsilon * nodes[start].h, nodes[start].h});
 
   NodeId found = kNoNode;
+  bool outOfBudget = false;
   while (!open.empty()) {
     // Budget: expansions, the reroute's deadline, and the caller's cancel flag.
-    if (req.maxExpansions > 0 && result.expansions >= static_cast<std::uint64_t>(req.maxExpansions)) break;
+    if (req.maxExpansions > 0 && result.expansions >= static_cast<std::uint64_t>(req.maxExpansions)) {
+      outOfBudget = true;
+      break;
+    }
     if ((result.expansions & 63u) == 0) {
-      if (std::chrono::steady_clock::now() >= req.deadline) break;
-      if (stop_.cancel && stop_.cancel->load(std::memory_order_relaxed)) break;
+      if (std::chrono::steady_clock::now() >= req.deadline ||
+          (stop_.cancel && stop_.cancel->load(std::memory_order_relaxed))) {
+        outOfBudget = true;
+        break;
+      }
     }
     const NodeId n = open.pop();
     SubNode& sn = nodes[n];
@@ -124,6 +131,7 @@ RerouteResult Rerouter::run(const RerouteRequest& req) {
     }
   }
 
+  result.exhausted = found == kNoNode && !outOfBudget;
   if (found != kNoNode) {
     result.success = true;
     result.cost = nodes[found].g;
