@@ -218,7 +218,10 @@ void drawMapWindow(ViewerApp& app, const WindowRect* tile) {
   } else if (m.drawMs < 0.5 * kDrawBudgetMs) {
     m.scale = std::min(1.0, m.scale * 1.15);
   }
-  const int cw = std::max(16, static_cast<int>(w * m.scale)), ch = std::max(16, static_cast<int>(h * m.scale));
+  // The canvas size in steps of 2^(-1/4): while it holds, the view holds, and the renderer extends
+  // its cached tree masks instead of rasterising the whole tree again for a slightly other size.
+  const double stepScale = std::pow(2.0, std::round(4.0 * std::log2(m.scale)) / 4.0);
+  const int cw = std::max(16, static_cast<int>(w * stepScale)), ch = std::max(16, static_cast<int>(h * stepScale));
   // Draw only when something the canvas shows changed.
   char key[256];
   const auto region = doc.camera.region(panelAreaAspect(**built, 0, cw, ch));
