@@ -18,6 +18,9 @@ SANITIZE_DIR ?= build-asan
 TSAN_DIR     ?= build-tsan
 FUZZ_DIR     ?= build-fuzz
 FUZZ_SECONDS ?= 20
+# Sanitizer builds at -O1 with line tables only: a test file compiles in half the time of -O2 -g
+# (31 s -> 15 s under ASan, docs/fuzzing.md) and reports keep their file:line.
+SANITIZE_OPT ?= -O1 -g1 -DNDEBUG
 # Sanitizer runs stop at the first report; leaks inside the GL driver are not ours.
 SANITIZER_ENV = ASAN_OPTIONS=detect_leaks=1:halt_on_error=1:abort_on_error=1 \
                 UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 \
@@ -54,13 +57,13 @@ bench: deps
 
 test-sanitize: deps
 	$(CMAKE) -S . -B $(SANITIZE_DIR) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DHYPOSCOPE_SANITIZE=address,undefined \
-	  -DHYPOSCOPE_BUILD_BENCH=OFF
+	  -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="$(SANITIZE_OPT)" -DHYPOSCOPE_BUILD_BENCH=OFF
 	$(CMAKE) --build $(SANITIZE_DIR) -j$(JOBS)
 	$(SANITIZER_ENV) $(CTEST) --test-dir $(SANITIZE_DIR) --output-on-failure -j$(JOBS)
 
 test-tsan: deps
 	$(CMAKE) -S . -B $(TSAN_DIR) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DHYPOSCOPE_SANITIZE=thread \
-	  -DHYPOSCOPE_BUILD_BENCH=OFF
+	  -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="$(SANITIZE_OPT)" -DHYPOSCOPE_BUILD_BENCH=OFF
 	$(CMAKE) --build $(TSAN_DIR) -j$(JOBS)
 	$(SANITIZER_ENV) $(CTEST) --test-dir $(TSAN_DIR) --output-on-failure -j$(JOBS) -R '$(TSAN_TESTS)'
 
