@@ -99,6 +99,10 @@ export function setupDrive(app, { openTrace, setView, status }) {
       sel.value = app.view.drive;
       // The link's trace and step stay: the cycle's search opens at the link's step.
       await load(app.view.drive, Number(app.view.cycle) || 0);
+    } else if (app.view.drive) {
+      status(`no drive '${app.view.drive}' on this server (the Drive tab lists them)`, true);
+      app.view.drive = '';
+      app.view.cycle = '';
     }
   };
   return { init, step, play };
